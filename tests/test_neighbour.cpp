@@ -74,7 +74,6 @@ TEST(NeighbourList, HistorySurvivesRebuildAndReordering) {
     for (std::size_t i = 0; i + 1 < off.size(); ++i)
         for (auto k = off[i]; k < off[i + 1]; ++k) {
             const auto j = nl.neighbours()[k];
-            nl.history()[k].touching = true;
             const double sense = p.id[i] < p.id[j] ? 1.0 : -1.0;
             nl.history()[k].tangentialSpring =
                 sense * Vec3(static_cast<double>(std::min(p.id[i], p.id[j])),
@@ -92,7 +91,7 @@ TEST(NeighbourList, HistorySurvivesRebuildAndReordering) {
         for (auto k = off2[i]; k < off2[i + 1]; ++k) {
             const auto j = nl.neighbours()[k];
             const auto& h = nl.history()[k];
-            ASSERT_TRUE(h.touching);
+            ASSERT_TRUE(h.carriesState());
             const double sense = p.id[i] < p.id[j] ? 1.0 : -1.0;
             EXPECT_EQ(sense * h.tangentialSpring.x(),
                       static_cast<double>(std::min(p.id[i], p.id[j])));

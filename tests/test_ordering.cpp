@@ -36,6 +36,7 @@ std::map<ParticleId, Vec3> run(std::int64_t sortInterval, int threads, int steps
     s->dt = s->minCollisionTime(1.0) / 30;
     s->skin = 0.0002; // rebuild (and with sortInterval 1, re-order) often
     s->sortInterval = sortInterval;
+    s->minParticlesPerThread = 1; // 200 particles: use every thread asked for
     const int before = omp_get_max_threads();
     omp_set_num_threads(threads);
     s->initialise();

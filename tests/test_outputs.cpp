@@ -4,6 +4,7 @@
 // output is ever left half-written when the run is killed (SIGKILL) at a random moment.
 #include "TestSupport.hpp"
 
+#include "io/Restart.hpp"
 #include "io/SnapshotWriter.hpp"
 
 #include <gtest/gtest.h>
@@ -600,7 +601,7 @@ std::vector<std::string> checkKilledState(const fs::path& dir) {
                 errs.push_back("particles.xdmf: " + s);
     }
     if (fs::is_directory(rdir)) {
-        static const std::string trailer("DEMFOAM-RST-v2\0\0", 16);
+        static const std::string trailer(dem::kRestartMagic, sizeof dem::kRestartMagic);
         for (const auto& e : fs::directory_iterator(rdir)) {
             const std::string n = e.path().filename().string();
             if (n[0] == '.' || n == "latest") continue;
@@ -612,7 +613,7 @@ std::vector<std::string> checkKilledState(const fs::path& dir) {
             if (data.size() < 32 || data.compare(0, 16, trailer) != 0 ||
                 data.compare(data.size() - 16, 16, trailer) != 0)
                 errs.push_back("restart/" + n + ": incomplete (" + std::to_string(data.size()) +
-                               " bytes, no 'DEMFOAM-RST-v2' header and trailer)");
+                               " bytes, no '" + std::string(dem::kRestartMagic) + "' header and trailer)");
         }
         if (fs::exists(rdir / "latest")) {
             const std::string latest = trim(readText(rdir / "latest"));

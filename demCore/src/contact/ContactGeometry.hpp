@@ -17,10 +17,12 @@ struct ContactGeometry {
 };
 
 /// State a contact carries from one step to the next. Keyed by the id pair by its owner.
+/// Kept to the bare spring (24 bytes): one sits beside every neighbour pair, touching or not.
 struct ContactHistory {
     Vec3 tangentialSpring = Vec3::Zero(); ///< accumulated tangential displacement
-    bool touching = false;                ///< in contact at the last evaluation
     void reset() { *this = ContactHistory{}; }
+    /// Worth keeping across a rebuild or a restart: a zero spring is the same as a fresh contact.
+    bool carriesState() const { return !(tangentialSpring.array() == 0.0).all(); }
 };
 
 /// Result of one contact law evaluation: the load on i (j receives the opposite), and the pieces

@@ -18,6 +18,9 @@
 namespace dem {
 
 class Dict;
+struct PairSweep;
+/// A law's particle-pair loop with its evaluate() compiled in (see sim/PairSweep.hpp).
+using PairKernel = void (*)(PairSweep&);
 
 /// Friction and restitution shared by every law: Coulomb limit and the rolling slot.
 struct CommonContactParams {
@@ -44,16 +47,15 @@ class ContactLaw {
     /// Name/value pairs of every coefficient, for logs and self-describing restart files.
     virtual std::vector<std::pair<std::string, double>> coefficients() const = 0;
 
+    /// The particle-pair loop compiled for this law class; nullptr selects the generic loop,
+    /// which calls evaluate() through the vtable. Every law's file sets it with one line.
+    virtual PairKernel pairKernel() const { return nullptr; }
+
     const CommonContactParams& common() const { return common_; }
 
   protected:
     CommonContactParams common_;
 };
-
-/// Applies the rolling-resistance slot: a constant couple mu_r R* Fn opposing the relative
-/// rolling, added to f.rollingTorque. Off when mu_r = 0.
-void applyRollingResistance(const CommonContactParams& p, const ContactGeometry& g,
-                            ContactForce& f);
 
 /// What a law's constructor gets: its case-file block and the two materials.
 struct ContactLawInput {

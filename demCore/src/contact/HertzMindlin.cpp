@@ -4,6 +4,7 @@
 #include "contact/TangentialSpring.hpp"
 #include "core/Error.hpp"
 #include "io/Dict.hpp"
+#include "sim/PairSweep.hpp"
 
 #include <cmath>
 
@@ -35,7 +36,8 @@ void HertzMindlin::init() {
     alpha_ = hertzDampingAlpha(p_.common.restitution);
 }
 
-ContactForce HertzMindlin::evaluate(const ContactGeometry& g, ContactHistory& h, double dt) const {
+DEM_ALWAYS_INLINE ContactForce HertzMindlin::compute(const ContactGeometry& g, ContactHistory& h,
+                                                     double dt) const {
     ContactForce f;
     const double d = g.overlap;
     const double sqrtRd = std::sqrt(g.effRadius * d);
@@ -43,7 +45,7 @@ ContactForce HertzMindlin::evaluate(const ContactGeometry& g, ContactHistory& h,
     const double spring = 4.0 / 3.0 * p_.effYoungs * sqrtRd * d; // kh d^1.5
     const double vn = g.vRel.dot(g.normal);
     const double cn = alpha_ * std::sqrt(g.effMass * kh) * std::sqrt(std::sqrt(d));
-    normalSpringDashpot(spring, -cn * vn, 0.4 * spring * d, g, h, f); // energy (2/5) kh d^2.5
+    normalSpringDashpot(spring, -cn * vn, 0.4 * spring * d, g, f); // energy (2/5) kh d^2.5
     const double fn = f.normalForce;
 
     // Mindlin no-slip stiffness; the dashpot uses the same dimensionless damping as the normal
@@ -54,6 +56,14 @@ ContactForce HertzMindlin::evaluate(const ContactGeometry& g, ContactHistory& h,
     tangentialSpringStep(g, kt, ct, p_.common.friction * fn, dt, h, f);
     applyRollingResistance(p_.common, g, f);
     return f;
+}
+
+ContactForce HertzMindlin::evaluate(const ContactGeometry& g, ContactHistory& h, double dt) const {
+    return compute(g, h, dt);
+}
+
+PairKernel HertzMindlin::pairKernel() const {
+    return &sweepPairs<HertzMindlin>;
 }
 
 double HertzMindlin::collisionTime(double effMass, double effRadius, double impactSpeed) const {

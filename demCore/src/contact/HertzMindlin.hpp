@@ -25,9 +25,13 @@ class HertzMindlin final : public ContactLaw {
 
     std::string name() const override { return "hertzMindlin"; }
     ContactForce evaluate(const ContactGeometry& g, ContactHistory& h, double dt) const override;
+    /// The law itself, non-virtual, for the compiled pair loop (defined in the .cpp, the only
+    /// place it is inlined into).
+    inline ContactForce compute(const ContactGeometry& g, ContactHistory& h, double dt) const;
     double collisionTime(double effMass, double effRadius, double impactSpeed) const override;
     double maxOverlap(double effMass, double effRadius, double impactSpeed) const override;
     std::vector<std::pair<std::string, double>> coefficients() const override;
+    PairKernel pairKernel() const override;
 
   private:
     void init();

@@ -4,6 +4,7 @@
 #include "contact/TangentialSpring.hpp"
 #include "core/Error.hpp"
 #include "io/Dict.hpp"
+#include "sim/PairSweep.hpp"
 
 #include <cmath>
 
@@ -55,22 +56,32 @@ void LinearSpringDashpot::init() {
     kt_ = p_.ktRatio * p_.kn;
     zetaT_ = p_.tangentialRestitution > 0.0 ? linearDampingRatioUnclamped(p_.tangentialRestitution)
                                             : p_.tangentialDampingRatio * zeta_;
+    // Cn = 2 zeta sqrt(kn m*); the tangential dashpot acts on the sphere's tangential effective
+    // mass (2/7 m*): Ct = 2 zetaT sqrt(kt 2/7 m*). One square root of m* per contact serves both.
+    cnPerRootMass_ = 2.0 * zeta_ * std::sqrt(p_.kn);
+    ctPerRootMass_ = 2.0 * zetaT_ * std::sqrt(kt_ * (2.0 / 7.0));
+}
+
+DEM_ALWAYS_INLINE ContactForce LinearSpringDashpot::compute(const ContactGeometry& g,
+                                                            ContactHistory& h, double dt) const {
+    ContactForce f;
+    const double vn = g.vRel.dot(g.normal); // < 0 while approaching
+    const double rootMass = std::sqrt(g.effMass);
+    const double spring = p_.kn * g.overlap;
+    normalSpringDashpot(spring, -cnPerRootMass_ * rootMass * vn, 0.5 * spring * g.overlap, g, f);
+    tangentialSpringStep(g, kt_, ctPerRootMass_ * rootMass, p_.common.friction * f.normalForce, dt,
+                         h, f);
+    applyRollingResistance(p_.common, g, f);
+    return f;
 }
 
 ContactForce LinearSpringDashpot::evaluate(const ContactGeometry& g, ContactHistory& h,
                                            double dt) const {
-    ContactForce f;
-    const double vn = g.vRel.dot(g.normal); // < 0 while approaching
-    const double cn = 2.0 * zeta_ * std::sqrt(p_.kn * g.effMass);
-    const double spring = p_.kn * g.overlap;
-    normalSpringDashpot(spring, -cn * vn, 0.5 * spring * g.overlap, g, h, f);
-    const double fn = f.normalForce;
+    return compute(g, h, dt);
+}
 
-    // tangential: spring on kt, dashpot on the sphere's tangential effective mass (2/7 m*)
-    const double ct = 2.0 * zetaT_ * std::sqrt(kt_ * g.effMass * (2.0 / 7.0));
-    tangentialSpringStep(g, kt_, ct, p_.common.friction * fn, dt, h, f);
-    applyRollingResistance(p_.common, g, f);
-    return f;
+PairKernel LinearSpringDashpot::pairKernel() const {
+    return &sweepPairs<LinearSpringDashpot>;
 }
 
 double LinearSpringDashpot::collisionTime(double effMass, double, double) const {

@@ -28,9 +28,13 @@ class LinearSpringDashpot final : public ContactLaw {
 
     std::string name() const override { return "linearSpringDashpot"; }
     ContactForce evaluate(const ContactGeometry& g, ContactHistory& h, double dt) const override;
+    /// The law itself, non-virtual, for the compiled pair loop (defined in the .cpp, the only
+    /// place it is inlined into).
+    inline ContactForce compute(const ContactGeometry& g, ContactHistory& h, double dt) const;
     double collisionTime(double effMass, double effRadius, double impactSpeed) const override;
     double maxOverlap(double effMass, double effRadius, double impactSpeed) const override;
     std::vector<std::pair<std::string, double>> coefficients() const override;
+    PairKernel pairKernel() const override;
 
     double dampingRatio() const { return zeta_; }
     double kn() const { return p_.kn; }
@@ -41,6 +45,8 @@ class LinearSpringDashpot final : public ContactLaw {
     double zeta_ = 0.0;  ///< normal damping ratio
     double zetaT_ = 0.0; ///< tangential damping ratio
     double kt_ = 0.0;
+    double cnPerRootMass_ = 0.0; ///< Cn / sqrt(m*)
+    double ctPerRootMass_ = 0.0; ///< Ct / sqrt(m*)
 };
 
 /// Stiffness that gives a maximum overlap `overlap` in an undamped head-on collision of

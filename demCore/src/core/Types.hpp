@@ -11,6 +11,10 @@ using Vec3 = Eigen::Vector3d;
 using Quat = Eigen::Quaterniond;
 using ParticleId = std::int64_t;
 
+/// For the few small functions of the per-contact path that must be inlined into the loops
+/// whatever the compiler's size heuristics say.
+#define DEM_ALWAYS_INLINE inline __attribute__((always_inline))
+
 constexpr double kPi = 3.14159265358979323846;
 
 } // namespace dem

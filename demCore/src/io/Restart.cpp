@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <type_traits>
 #include <unordered_map>
 
 namespace dem {
@@ -16,80 +17,115 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char kMagic[16] = "DEMFOAM-RST-v2";
+const auto& kMagic = kRestartMagic;
 
+/// Writes straight to the file (a restart is as large as the particle state: no second copy of
+/// it in memory).
 class Out {
   public:
-    template <class T> void pod(const T& v) {
-        buf_.append(reinterpret_cast<const char*>(&v), sizeof(T));
+    explicit Out(const fs::path& file) : path_(file), f_(std::fopen(file.c_str(), "wb")) {
+        if (!f_) throw RunError("cannot write " + file.string());
     }
+    ~Out() {
+        if (f_) std::fclose(f_);
+    }
+    Out(const Out&) = delete;
+    Out& operator=(const Out&) = delete;
+
+    template <class T> void pod(const T& v) { raw(&v, sizeof(T)); }
     template <class T> void vec(const std::vector<T>& v) {
         pod<std::uint64_t>(v.size());
-        if (!v.empty()) buf_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+        raw(v.data(), v.size() * sizeof(T));
     }
     void str(const std::string& s) {
         pod<std::uint64_t>(s.size());
-        buf_ += s;
+        raw(s.data(), s.size());
     }
-    void raw(const void* p, std::size_t n) { buf_.append(static_cast<const char*>(p), n); }
-    const std::string& data() const { return buf_; }
+    void raw(const void* p, std::size_t n) {
+        if (n && std::fwrite(p, 1, n, f_) != n) ok_ = false;
+    }
+    /// Closes the file; throws if any write failed.
+    void close() {
+        const bool closed = std::fclose(f_) == 0;
+        f_ = nullptr;
+        if (!closed || !ok_) throw RunError("cannot write " + path_.string() + " (disk full?)");
+    }
 
   private:
-    std::string buf_;
+    fs::path path_;
+    std::FILE* f_;
+    bool ok_ = true;
 };
 
+/// Reads straight from the file, checking every length against what is left of it.
 class In {
   public:
-    In(std::string data, std::string file) : d_(std::move(data)), file_(std::move(file)) {}
+    explicit In(const fs::path& file) : file_(file.string()), f_(file, std::ios::binary) {
+        if (!f_) throw RunError("cannot open restart file " + file_);
+        std::error_code ec;
+        left_ = fs::file_size(file, ec);
+        if (ec) throw RunError("cannot read restart file " + file_ + ": " + ec.message());
+    }
     template <class T> T pod() {
-        need(sizeof(T));
         T v;
-        std::memcpy(&v, d_.data() + pos_, sizeof(T));
-        pos_ += sizeof(T);
+        raw(&v, sizeof(T));
         return v;
     }
     template <class T> std::vector<T> vec() {
         const auto n = pod<std::uint64_t>();
-        need(n * sizeof(T));
+        if (n > left_ / sizeof(T)) corrupt();
         std::vector<T> v(n);
-        if (n) std::memcpy(static_cast<void*>(v.data()), d_.data() + pos_, n * sizeof(T));
-        pos_ += n * sizeof(T);
+        raw(v.data(), n * sizeof(T));
         return v;
+    }
+    /// Reads a vector that must have v.size() elements, into v.
+    template <class T> void into(std::vector<T>& v) {
+        if (pod<std::uint64_t>() != v.size()) corrupt();
+        raw(v.data(), v.size() * sizeof(T));
     }
     std::string str() {
         const auto n = pod<std::uint64_t>();
-        need(n);
-        std::string s = d_.substr(pos_, n);
-        pos_ += n;
+        if (n > left_) corrupt();
+        std::string s(n, '\0');
+        raw(s.data(), n);
         return s;
     }
     void raw(void* p, std::size_t n) {
-        need(n);
-        std::memcpy(p, d_.data() + pos_, n);
-        pos_ += n;
+        if (n > left_ || !f_.read(static_cast<char*>(p), static_cast<std::streamsize>(n)))
+            corrupt();
+        left_ -= n;
     }
 
   private:
-    void need(std::size_t n) {
-        if (pos_ + n > d_.size()) throw RunError(file_ + ": restart file is truncated or corrupt");
+    [[noreturn]] void corrupt() const {
+        throw RunError(file_ + ": restart file is truncated or corrupt");
     }
-    std::string d_;
     std::string file_;
-    std::size_t pos_ = 0;
+    std::ifstream f_;
+    std::uintmax_t left_ = 0;
 };
+
+/// The particle arrays stored as they are, in file order: written by Out (vec), read by In
+/// (into), from one list so the two cannot drift apart.
+template <class IO, class Store> void scalarAndMotionArrays(IO& io, Store& p) {
+    auto each = [&](auto&... arrays) {
+        if constexpr (std::is_const_v<Store>)
+            (io.vec(arrays), ...);
+        else
+            (io.into(arrays), ...);
+    };
+    each(p.type, p.radius, p.mass, p.invMass, p.invInertia, p.x, p.v, p.omega);
+}
 
 struct WallRecord {
     ParticleId particle;
     std::int32_t wall, element;
     double spring[3];
-    std::uint64_t lastStep;
-    std::uint8_t touching;
 };
 
 struct ContactRecordIO {
     ParticleId a, b;
     double spring[3];
-    std::uint8_t touching;
 };
 
 } // namespace
@@ -110,10 +146,43 @@ std::string describeModels(const Simulation& sim) {
     return s.str();
 }
 
+namespace {
+void writeRestartData(const fs::path& file, const Simulation& sim, const RestartExtras& extras);
+}
+
 void writeRestart(const fs::path& dir, const Simulation& sim, const RestartExtras& extras) {
     fs::create_directories(dir);
+    char name[64];
+    std::snprintf(name, sizeof name, "restart_%010llu.bin",
+                  static_cast<unsigned long long>(sim.stepCount()));
+    const fs::path tmp = temporaryPathFor(dir / name);
+    try {
+        writeRestartData(tmp, sim, extras);
+    } catch (...) {
+        std::error_code ec;
+        fs::remove(tmp, ec);
+        throw;
+    }
+    commitFile(tmp, dir / name);
+    writeFileAtomically(dir / "latest", std::string(name) + "\n");
+
+    // keep the two newest
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(dir)) {
+        const std::string f = e.path().filename().string();
+        if (f.rfind("restart_", 0) == 0 && e.path().extension() == ".bin")
+            files.push_back(e.path());
+    }
+    std::sort(files.begin(), files.end());
+    for (std::size_t k = 0; k + 2 < files.size(); ++k)
+        fs::remove(files[k]);
+}
+
+namespace {
+
+void writeRestartData(const fs::path& file, const Simulation& sim, const RestartExtras& extras) {
     const ParticleStore& p = sim.particles;
-    Out o;
+    Out o(file);
     o.raw(kMagic, sizeof kMagic);
     o.str(describeModels(sim));
     o.pod<std::uint64_t>(sim.stepCount());
@@ -123,14 +192,7 @@ void writeRestart(const fs::path& dir, const Simulation& sim, const RestartExtra
     // particles, in their current order
     o.pod<std::int64_t>(p.nextId());
     o.vec(p.id);
-    o.vec(p.type);
-    o.vec(p.radius);
-    o.vec(p.mass);
-    o.vec(p.invMass);
-    o.vec(p.invInertia);
-    o.vec(p.x);
-    o.vec(p.v);
-    o.vec(p.omega);
+    scalarAndMotionArrays(o, p);
     std::vector<double> q(4 * p.size());
     for (std::size_t i = 0; i < p.size(); ++i) {
         q[4 * i] = p.q[i].w(), q[4 * i + 1] = p.q[i].x(), q[4 * i + 2] = p.q[i].y(),
@@ -145,23 +207,19 @@ void writeRestart(const fs::path& dir, const Simulation& sim, const RestartExtra
     o.vec(nl.referencePositions());
     std::vector<ContactRecordIO> contacts;
     for (const SavedContact& c : nl.saveContacts(p)) {
-        ContactRecordIO r{c.a, c.b, {}, static_cast<std::uint8_t>(c.history.touching)};
+        ContactRecordIO r{c.a, c.b, {}};
         for (int k = 0; k < 3; ++k)
             r.spring[k] = c.history.tangentialSpring[k];
         contacts.push_back(r);
     }
     o.vec(contacts);
     std::vector<WallRecord> wr;
-    const auto& slots = sim.wallSlots();
-    for (std::size_t i = 0; i < slots.size() && i < p.size(); ++i)
-        for (const WallSlot& sl : slots[i].slot) {
-            if (sl.wall < 0) continue;
-            WallRecord r{p.id[i], sl.wall, sl.element,
-                         {},      0,       static_cast<std::uint8_t>(sl.history.touching)};
-            for (int k = 0; k < 3; ++k)
-                r.spring[k] = sl.history.tangentialSpring[k];
-            wr.push_back(r);
-        }
+    for (const SavedWallContact& c : sim.wallContactList().saveContacts()) {
+        WallRecord r{c.particle, c.wall, c.element, {}};
+        for (int k = 0; k < 3; ++k)
+            r.spring[k] = c.history.tangentialSpring[k];
+        wr.push_back(r);
+    }
     o.vec(wr);
     o.pod(sim.tally());
     o.pod(sim.lastSortStep());
@@ -177,24 +235,10 @@ void writeRestart(const fs::path& dir, const Simulation& sim, const RestartExtra
         o.pod(v);
     }
     o.raw(kMagic, sizeof kMagic); // trailer: a complete file ends with it
-
-    char name[64];
-    std::snprintf(name, sizeof name, "restart_%010llu.bin",
-                  static_cast<unsigned long long>(sim.stepCount()));
-    writeFileAtomically(dir / name, o.data());
-    writeFileAtomically(dir / "latest", std::string(name) + "\n");
-
-    // keep the two newest
-    std::vector<fs::path> files;
-    for (const auto& e : fs::directory_iterator(dir)) {
-        const std::string f = e.path().filename().string();
-        if (f.rfind("restart_", 0) == 0 && e.path().extension() == ".bin")
-            files.push_back(e.path());
-    }
-    std::sort(files.begin(), files.end());
-    for (std::size_t k = 0; k + 2 < files.size(); ++k)
-        fs::remove(files[k]);
+    o.close();
 }
+
+} // namespace
 
 fs::path latestRestart(const fs::path& dir) {
     std::ifstream in(dir / "latest");
@@ -206,10 +250,7 @@ fs::path latestRestart(const fs::path& dir) {
 }
 
 void readRestart(const fs::path& file, Simulation& sim, RestartExtras& extras) {
-    std::ifstream f(file, std::ios::binary);
-    if (!f) throw RunError("cannot open restart file " + file.string());
-    std::string data((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-    In in(std::move(data), file.string());
+    In in(file);
     char magic[16];
     in.raw(magic, sizeof magic);
     if (std::memcmp(magic, kMagic, sizeof magic) != 0)
@@ -229,29 +270,20 @@ void readRestart(const fs::path& file, Simulation& sim, RestartExtras& extras) {
         throw RunError(file.string() +
                        ": restart has a different number of materials than the case");
 
+    sim.particles = ParticleStore{}; // the case's own particles are replaced: free them first
     ParticleStore p;
     const auto nextId = in.pod<std::int64_t>();
+    // straight into the store: no second copy of the particle state
     auto id = in.vec<ParticleId>();
-    auto type = in.vec<int>();
-    auto radius = in.vec<double>();
-    auto mass = in.vec<double>();
-    auto invMass = in.vec<double>();
-    auto invInertia = in.vec<double>();
-    auto x = in.vec<Vec3>();
-    auto v = in.vec<Vec3>();
-    auto w = in.vec<Vec3>();
-    auto q = in.vec<double>();
-    auto force = in.vec<Vec3>();
-    auto torque = in.vec<Vec3>();
-    for (std::size_t i = 0; i < id.size(); ++i) {
-        p.addSphere(id[i], type[i], radius[i], 1.0, x[i], v[i], w[i]);
-        p.mass[i] = mass[i];
-        p.invMass[i] = invMass[i];
-        p.invInertia[i] = invInertia[i];
+    p.resizeOwned(id.size());
+    p.id.swap(id);
+    scalarAndMotionArrays(in, p);
+    const auto q = in.vec<double>();
+    if (q.size() != 4 * p.size()) throw RunError(file.string() + ": restart file is corrupt");
+    for (std::size_t i = 0; i < p.size(); ++i)
         p.q[i] = Quat(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]);
-        p.force[i] = force[i];
-        p.torque[i] = torque[i];
-    }
+    in.into(p.force);
+    in.into(p.torque);
     p.setNextId(nextId);
     sim.particles = std::move(p);
 
@@ -263,26 +295,15 @@ void readRestart(const fs::path& file, Simulation& sim, RestartExtras& extras) {
     for (const auto& c : contacts) {
         SavedContact s{c.a, c.b, {}};
         s.history.tangentialSpring = Vec3(c.spring[0], c.spring[1], c.spring[2]);
-        s.history.touching = c.touching != 0;
         saved.push_back(s);
     }
     sim.neighbourList().restoreContacts(sim.particles, saved);
 
-    // wall contacts go back into the slots of their particles, in the order they were saved
-    std::unordered_map<ParticleId, std::size_t> index;
-    for (std::size_t i = 0; i < sim.particles.size(); ++i)
-        index[sim.particles.id[i]] = i;
-    sim.wallSlots().assign(sim.particles.size(), WallSlots{});
-    std::vector<int> used(sim.particles.size(), 0);
-    for (const auto& r : in.vec<WallRecord>()) {
-        const auto it = index.find(r.particle);
-        if (it == index.end() || used[it->second] >= WallSlots::kSlots) continue;
-        WallSlot& sl = sim.wallSlots()[it->second].slot[used[it->second]++];
-        sl.wall = r.wall;
-        sl.element = r.element;
-        sl.history.tangentialSpring = Vec3(r.spring[0], r.spring[1], r.spring[2]);
-        sl.history.touching = r.touching != 0;
-    }
+    // wall contacts: candidates are found again below, once the walls are in place
+    std::vector<SavedWallContact> wallSaved;
+    for (const auto& r : in.vec<WallRecord>())
+        wallSaved.push_back(
+            {r.particle, r.wall, r.element, {Vec3(r.spring[0], r.spring[1], r.spring[2])}});
     sim.tally() = in.pod<EnergyTally>();
     sim.setLastSortStep(in.pod<std::int64_t>());
     const auto stats = in.pod<ContactStats>();
@@ -303,6 +324,10 @@ void readRestart(const fs::path& file, Simulation& sim, RestartExtras& extras) {
     sim.setClock(time, step);
     for (auto& wall : sim.walls)
         wall->setTime(time);
+    // Built from the current positions: they are within half a skin of the reference ones, so
+    // every wall the particles can reach before the next rebuild is a candidate.
+    sim.wallContactList().build(sim.particles, sim.walls, skin);
+    sim.wallContactList().restoreContacts(std::move(wallSaved));
     sim.restoreStepState(stats, std::move(wf), std::move(wt));
 }
 

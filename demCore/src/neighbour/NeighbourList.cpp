@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
 namespace dem {
 
@@ -10,12 +9,7 @@ namespace {
 
 struct PairKey {
     ParticleId a, b;
-    bool operator==(const PairKey& o) const { return a == o.a && b == o.b; }
-};
-struct PairKeyHash {
-    std::size_t operator()(const PairKey& k) const {
-        return std::hash<ParticleId>()(k.a * 0x9E3779B97F4A7C15LL ^ k.b);
-    }
+    bool operator<(const PairKey& o) const { return a < o.a || (a == o.a && b < o.b); }
 };
 PairKey makeKey(ParticleId x, ParticleId y) {
     return x < y ? PairKey{x, y} : PairKey{y, x};
@@ -29,7 +23,7 @@ ContactHistory oriented(ContactHistory h, ParticleId idI, ParticleId idJ) {
     return h;
 }
 
-using HistoryMap = std::unordered_map<PairKey, ContactHistory, PairKeyHash>;
+constexpr std::uint32_t kNone = ~std::uint32_t(0);
 
 /// One level of the grid hierarchy.
 struct Level {
@@ -48,30 +42,68 @@ void NeighbourList::build(const ParticleStore& p, double skin) {
 
 void NeighbourList::buildFrom(const ParticleStore& p, const std::vector<Vec3>& refPositions,
                               double skin) {
-    // keep the history of touching pairs, keyed by id
-    HistoryMap keep;
-    if (!history_.empty()) {
-        const std::size_t n = offset_.size() ? offset_.size() - 1 : 0;
-        for (std::size_t i = 0; i < n && i < idOf_.size(); ++i)
-            for (std::uint32_t k = offset_[i]; k < offset_[i + 1]; ++k)
-                if (history_[k].touching && neighbour_[k] < idOf_.size())
-                    keep[makeKey(idOf_[i], idOf_[neighbour_[k]])] =
-                        oriented(history_[k], idOf_[i], idOf_[neighbour_[k]]);
-    }
+    // the old list stays alive until its history has moved onto the new one
+    std::vector<std::uint32_t> oldOffset, oldNeighbour;
+    std::vector<ContactHistory> oldHistory;
+    std::vector<ParticleId> oldIds;
+    oldOffset.swap(offset_);
+    oldNeighbour.swap(neighbour_);
+    oldHistory.swap(history_);
+    oldIds.swap(idOf_);
+    neighbour_.reserve(oldNeighbour.size() + oldNeighbour.size() / 8);
     skin_ = skin;
     xRef_ = refPositions;
     buildPairs(p, refPositions);
     history_.assign(neighbour_.size(), ContactHistory{});
-    if (!keep.empty()) {
-        for (std::size_t i = 0; i + 1 < offset_.size(); ++i)
-            for (std::uint32_t k = offset_[i]; k < offset_[i + 1]; ++k) {
-                auto it = keep.find(makeKey(p.id[i], p.id[neighbour_[k]]));
-                if (it != keep.end())
-                    history_[k] = oriented(it->second, p.id[i], p.id[neighbour_[k]]);
-            }
-    }
+    if (!oldHistory.empty()) carryHistory(p, oldOffset, oldNeighbour, oldHistory, oldIds);
     idOf_ = p.id;
     ++builds_;
+}
+
+void NeighbourList::carryHistory(const ParticleStore& p,
+                                 const std::vector<std::uint32_t>& oldOffset,
+                                 const std::vector<std::uint32_t>& oldNeighbour,
+                                 const std::vector<ContactHistory>& oldHistory,
+                                 const std::vector<ParticleId>& oldIds) {
+    // Where each particle was in the old list: the same place unless particles were re-ordered,
+    // added or removed since; then found by id.
+    const std::size_t n = p.size();
+    std::vector<std::uint32_t> oldIndex(n, kNone);
+    if (oldIds == p.id) {
+        for (std::size_t i = 0; i < n; ++i)
+            oldIndex[i] = static_cast<std::uint32_t>(i);
+    } else {
+        std::vector<std::pair<ParticleId, std::uint32_t>> byId(oldIds.size());
+        for (std::size_t k = 0; k < oldIds.size(); ++k)
+            byId[k] = {oldIds[k], static_cast<std::uint32_t>(k)};
+        std::sort(byId.begin(), byId.end());
+        for (std::size_t i = 0; i < n; ++i) {
+            const auto it = std::lower_bound(byId.begin(), byId.end(),
+                                             std::make_pair(p.id[i], std::uint32_t(0)));
+            if (it != byId.end() && it->first == p.id[i]) oldIndex[i] = it->second;
+        }
+    }
+    const std::size_t oldRows = oldOffset.empty() ? 0 : oldOffset.size() - 1;
+    // the old pair (a, b) sits in row a or row b of the half list; rows are short
+    auto find = [&](std::uint32_t row, std::uint32_t other) -> const ContactHistory* {
+        if (row >= oldRows) return nullptr;
+        for (std::uint32_t k = oldOffset[row]; k < oldOffset[row + 1]; ++k)
+            if (oldNeighbour[k] == other) return &oldHistory[k];
+        return nullptr;
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint32_t oi = oldIndex[i];
+        if (oi == kNone) continue;
+        for (std::uint32_t k = offset_[i]; k < offset_[i + 1]; ++k) {
+            const std::uint32_t oj = oldIndex[neighbour_[k]];
+            if (oj == kNone) continue;
+            if (const ContactHistory* h = find(oi, oj)) {
+                history_[k] = *h;
+            } else if (const ContactHistory* r = find(oj, oi)) {
+                history_[k].tangentialSpring = -r->tangentialSpring; // listed the other way
+            }
+        }
+    }
 }
 
 void NeighbourList::buildPairs(const ParticleStore& p, const std::vector<Vec3>& pos) {
@@ -197,7 +229,7 @@ std::vector<SavedContact> NeighbourList::saveContacts(const ParticleStore& p) co
     std::vector<SavedContact> out;
     for (std::size_t i = 0; i + 1 < offset_.size(); ++i)
         for (std::uint32_t k = offset_[i]; k < offset_[i + 1]; ++k)
-            if (history_[k].touching) {
+            if (history_[k].carriesState()) {
                 const PairKey key = makeKey(p.id[i], p.id[neighbour_[k]]);
                 out.push_back({key.a, key.b, oriented(history_[k], p.id[i], p.id[neighbour_[k]])});
             }
@@ -206,14 +238,21 @@ std::vector<SavedContact> NeighbourList::saveContacts(const ParticleStore& p) co
 
 void NeighbourList::restoreContacts(const ParticleStore& p,
                                     const std::vector<SavedContact>& saved) {
-    HistoryMap m;
-    for (const SavedContact& s : saved)
-        m[makeKey(s.a, s.b)] = s.history;
+    std::vector<std::pair<PairKey, ContactHistory>> byKey;
+    byKey.reserve(saved.size());
+    for (const SavedContact& c : saved)
+        byKey.push_back({makeKey(c.a, c.b), c.history});
+    std::sort(byKey.begin(), byKey.end(),
+              [](const auto& x, const auto& y) { return x.first < y.first; });
     for (std::size_t i = 0; i + 1 < offset_.size(); ++i)
         for (std::uint32_t k = offset_[i]; k < offset_[i + 1]; ++k) {
-            auto it = m.find(makeKey(p.id[i], p.id[neighbour_[k]]));
-            history_[k] = it != m.end() ? oriented(it->second, p.id[i], p.id[neighbour_[k]])
-                                        : ContactHistory{};
+            const PairKey key = makeKey(p.id[i], p.id[neighbour_[k]]);
+            const auto it =
+                std::lower_bound(byKey.begin(), byKey.end(), key,
+                                 [](const auto& x, const PairKey& y) { return x.first < y; });
+            history_[k] = it != byKey.end() && !(key < it->first)
+                              ? oriented(it->second, p.id[i], p.id[neighbour_[k]])
+                              : ContactHistory{};
         }
 }
 

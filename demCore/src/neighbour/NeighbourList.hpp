@@ -7,7 +7,8 @@
 //
 // The list is "half": each pair appears once, stored under one of its two particles (CSR).
 // Contact history lives in a slot beside each pair, so the force loop touches contiguous memory;
-// it is carried across rebuilds by particle id, so re-ordering never loses it.
+// it is carried across rebuilds by particle id (without a hash table: each old pair is looked up
+// in the two short rows it can be in), so re-ordering never loses it.
 #pragma once
 
 #include "contact/ContactGeometry.hpp"
@@ -26,7 +27,7 @@ struct SavedContact {
 class NeighbourList {
   public:
     /// Builds pairs closer than ri + rj + skin from the current positions; history of pairs that
-    /// were touching is kept.
+    /// carried state (a non-zero spring) is kept.
     void build(const ParticleStore& p, double skin);
 
     /// Builds from given reference positions (restart: reproduces the list a run had).
@@ -52,6 +53,11 @@ class NeighbourList {
 
   private:
     void buildPairs(const ParticleStore& p, const std::vector<Vec3>& pos);
+    /// Moves the history of pairs of the old list onto the same pairs of the new one.
+    void carryHistory(const ParticleStore& p, const std::vector<std::uint32_t>& oldOffset,
+                      const std::vector<std::uint32_t>& oldNeighbour,
+                      const std::vector<ContactHistory>& oldHistory,
+                      const std::vector<ParticleId>& oldIds);
 
     std::vector<std::uint32_t> offset_;
     std::vector<std::uint32_t> neighbour_;

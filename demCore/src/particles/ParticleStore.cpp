@@ -23,6 +23,24 @@ std::size_t ParticleStore::addSphere(ParticleId pid, int materialType, double r,
     return nOwned_++;
 }
 
+void ParticleStore::resizeOwned(std::size_t n) {
+    id.resize(n);
+    type.resize(n);
+    radius.resize(n);
+    mass.resize(n);
+    invMass.resize(n);
+    invInertia.resize(n);
+    x.resize(n);
+    v.resize(n);
+    omega.resize(n);
+    q.resize(n, Quat::Identity());
+    force.resize(n);
+    torque.resize(n);
+    nOwned_ = n;
+    for (const ParticleId i : id)
+        nextId_ = std::max(nextId_, i + 1);
+}
+
 namespace {
 template <class T> void swapLast(std::vector<T>& a, std::size_t i) {
     a[i] = a.back();

@@ -40,6 +40,10 @@ struct ParticleStore {
                           const Vec3& pos, const Vec3& vel = Vec3::Zero(),
                           const Vec3& angVel = Vec3::Zero());
 
+    /// Makes the store hold n owned particles with every array sized (contents to be filled in,
+    /// as a restart does).
+    void resizeOwned(std::size_t n);
+
     /// Removes particle i by swapping the last one into its place.
     void removeSwap(std::size_t i);
 

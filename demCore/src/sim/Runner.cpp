@@ -81,7 +81,8 @@ int runCase(Case& c, const RunOptions& opt) {
         log << "Case        " << c.file.string() << "\n"
             << "Particles   " << sim.particles.size() << "\n"
             << "Walls       " << sim.walls.size() << "\n"
-            << "Threads     " << omp_get_max_threads() << "\n"
+            << "Threads     " << omp_get_max_threads() << " (at most one per "
+            << sim.minParticlesPerThread << " particles)\n"
             << "t_c         " << rc.collisionTime << " s (shortest binary collision)\n"
             << "dt          " << sim.dt << " s = t_c / " << rc.collisionTime / sim.dt
             << (rc.userTimeStep ? " (from timeStep)" : " (from stepsPerCollision)") << "\n"

@@ -1,6 +1,7 @@
 #include "sim/Simulation.hpp"
 
 #include "core/Error.hpp"
+#include "core/Rotation.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -61,31 +62,35 @@ double Simulation::minCollisionTime(double impactSpeed) const {
 }
 
 void Simulation::initialise() {
+    chooseThreads();
     for (auto& w : walls)
         w->setTime(time_);
     forceRebuild_ = true;
     computeForces();
     // the initial state has no step to book
     for (auto& tl : threadLocal_)
-        tl.records.clear();
+        tl.counter.records.clear();
+}
+
+void Simulation::chooseThreads() {
+    // small systems run on fewer threads: a parallel region costs microseconds per step
+    const std::size_t per = std::max<std::size_t>(1, minParticlesPerThread);
+    const auto want = static_cast<int>(std::min<std::size_t>(particles.size() / per, 1 << 20));
+    nThreads_ = std::clamp(want, 1, omp_get_max_threads());
 }
 
 void Simulation::step() {
     ParticleStore& p = particles;
     const std::size_t n = p.nOwned();
     const double h = 0.5 * dt;
+    chooseThreads();
 
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) num_threads(nThreads_)
     for (std::size_t i = 0; i < n; ++i) {
         p.v[i] += h * p.invMass[i] * p.force[i];
         p.omega[i] += h * p.invInertia[i] * p.torque[i];
         p.x[i] += dt * p.v[i];
-        // orientation: rotate by omega dt (exact for the half-step angular velocity)
-        const double wn = p.omega[i].norm();
-        if (wn > 0.0) {
-            const Quat dq(Eigen::AngleAxisd(wn * dt, p.omega[i] / wn));
-            p.q[i] = (dq * p.q[i]).normalized();
-        }
+        p.q[i] = rotatedBy(p.q[i], p.omega[i], dt);
     }
 
     time_ += dt;
@@ -95,7 +100,7 @@ void Simulation::step() {
 
     computeForces();
 
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) num_threads(nThreads_)
     for (std::size_t i = 0; i < n; ++i) {
         p.v[i] += h * p.invMass[i] * p.force[i];
         p.omega[i] += h * p.invInertia[i] * p.torque[i];
@@ -107,7 +112,7 @@ void Simulation::step() {
 void Simulation::computeForces() {
     ParticleStore& p = particles;
     const std::size_t n = p.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) num_threads(nThreads_)
     for (std::size_t i = 0; i < n; ++i) {
         p.force[i] = p.mass[i] * gravity;
         p.torque[i].setZero();
@@ -119,7 +124,10 @@ void Simulation::computeForces() {
             lastSortStep_ = now;
         }
         nlist_.build(p, skin);
+        wallList_.build(p, walls, skin);
         forceRebuild_ = false;
+    } else {
+        wallList_.refreshMoving(p, walls);
     }
     stats_ = ContactStats{};
     pairContacts();
@@ -130,15 +138,14 @@ void Simulation::computeForces() {
             wallForce_[w] += tl.wallForce[w];
             wallTorque_[w] += tl.wallTorque[w];
         }
-    for (ThreadLocal& tl : threadLocal_) {
-        stats_.contacts += tl.stats.contacts;
-        stats_.wallContacts += tl.stats.wallContacts;
-        stats_.meanOverlap += tl.stats.meanOverlap;
-        stats_.maxOverlap = std::max(stats_.maxOverlap, tl.stats.maxOverlap);
-        stats_.elasticEnergy += tl.stats.elasticEnergy;
-        if (trackEnergy) tally_.friction += tl.slip;
-        droppedWallHistory_ += tl.droppedWallHistory;
-        tl.droppedWallHistory = 0;
+    for (const ThreadLocal& tl : threadLocal_) {
+        const ContactStats& c = tl.counter.stats;
+        stats_.contacts += c.contacts;
+        stats_.wallContacts += c.wallContacts;
+        stats_.meanOverlap += c.meanOverlap;
+        stats_.maxOverlap = std::max(stats_.maxOverlap, c.maxOverlap);
+        stats_.elasticEnergy += c.elasticEnergy;
+        if (trackEnergy) tally_.friction += tl.counter.slip;
     }
     if (stats_.contacts > 0) stats_.meanOverlap /= static_cast<double>(stats_.contacts);
 }
@@ -179,35 +186,46 @@ void Simulation::sortByCell() {
     std::vector<std::size_t> order(n);
     for (std::size_t i = 0; i < n; ++i)
         order[count[key[i]]++] = i;
-    p.reorder(order);
-    if (wallSlots_.size() == n) {
-        std::vector<WallSlots> tmp(n);
-        for (std::size_t k = 0; k < n; ++k)
-            tmp[k] = wallSlots_[order[k]];
-        wallSlots_.swap(tmp);
-    }
+    p.reorder(order); // the wall list follows by id at the rebuild that comes next
+}
+
+PairKernel Simulation::pairKernel() const {
+    // The compiled loop of the particle pairs' law class, if every pair present uses the same
+    // class (it casts each law to it); otherwise the generic loop.
+    PairKernel k = nullptr;
+    for (std::size_t a = 0; a < materials.size(); ++a)
+        for (std::size_t b = a; b < materials.size(); ++b) {
+            const ContactLaw* l = law(static_cast<int>(a), static_cast<int>(b));
+            if (!l) continue;
+            const PairKernel lk = l->pairKernel();
+            if (!lk || (k && lk != k)) return &sweepPairs<ContactLaw>;
+            k = lk;
+        }
+    return k ? k : &sweepPairs<ContactLaw>;
 }
 
 void Simulation::pairContacts() {
-    // Threads split the particles into static blocks; a pair's force goes to both bodies, so
-    // every thread but the first adds into its own buffer, summed afterwards in thread order.
-    // The result is deterministic for a given thread count.
+    // Threads split the rows of the half list into static blocks; a pair's force goes to both
+    // bodies, so every thread but the first adds into its own buffer, summed afterwards in thread
+    // order. The result is deterministic for a given thread count.
     ParticleStore& p = particles;
-    const auto& off = nlist_.offsets();
-    const auto& nb = nlist_.neighbours();
-    auto& hist = nlist_.history();
-    const int nm = static_cast<int>(materials.size());
     const std::size_t n = p.size();
-    const int nThreads = omp_get_max_threads();
+    const int nThreads = nThreads_;
     threadLocal_.resize(static_cast<std::size_t>(nThreads));
+    const int nm = static_cast<int>(materials.size());
+    // laws by type pair, as plain pointers for the loop
+    std::vector<const ContactLaw*> lawOfTypes(static_cast<std::size_t>(nm * nm), nullptr);
+    for (int k = 0; k < nm * nm; ++k)
+        if (lawIndex.size() == lawOfTypes.size() && lawIndex[k] >= 0)
+            lawOfTypes[k] = laws[lawIndex[k]].get();
+    const PairKernel kernel = pairKernel();
+    const auto& off = nlist_.offsets();
 
 #pragma omp parallel num_threads(nThreads)
     {
         const int t = omp_get_thread_num();
         ThreadLocal& tl = threadLocal_[t];
-        tl.stats = ContactStats{};
-        tl.slip = 0.0;
-        tl.records.clear();
+        tl.counter.clear();
         Vec3* F = p.force.data();
         Vec3* T = p.torque.data();
         if (t > 0) {
@@ -216,47 +234,20 @@ void Simulation::pairContacts() {
             F = tl.force.data();
             T = tl.torque.data();
         }
-#pragma omp for schedule(static)
-        for (std::size_t i = 0; i < off.size() - 1; ++i) {
-            for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
-                const std::uint32_t j = nb[k];
-                const Vec3 d = p.x[i] - p.x[j];
-                const double rs = p.radius[i] + p.radius[j];
-                const double dist2 = d.squaredNorm();
-                if (dist2 >= rs * rs) {
-                    hist[k].touching = false;
-                    hist[k].tangentialSpring.setZero();
-                    continue;
-                }
-                const double dist = std::sqrt(dist2);
-                ContactGeometry g;
-                g.normal = dist > 0.0 ? Vec3(d / dist) : Vec3::UnitZ();
-                g.overlap = rs - dist;
-                // contact point in the middle of the overlap
-                const Vec3 armI = -(p.radius[i] - 0.5 * g.overlap) * g.normal;
-                const Vec3 armJ = (p.radius[j] - 0.5 * g.overlap) * g.normal;
-                g.vRel = p.v[i] + p.omega[i].cross(armI) - p.v[j] - p.omega[j].cross(armJ);
-                g.omegaRel = p.omega[i] - p.omega[j];
-                g.effRadius = p.radius[i] * p.radius[j] / rs;
-                g.effMass = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
-
-                const ContactLaw& law = *laws[lawIndex[p.type[i] * nm + p.type[j]]];
-                hist[k].touching = true;
-                const ContactForce f = law.evaluate(g, hist[k], dt);
-
-                F[i] += f.force;
-                F[j] -= f.force;
-                T[i] += armI.cross(f.force) + f.rollingTorque;
-                T[j] -= armJ.cross(f.force) + f.rollingTorque;
-
-                tl.count(g.overlap / (2.0 * std::min(p.radius[i], p.radius[j])), f,
-                         trackEnergy,
-                         {static_cast<std::uint32_t>(i), static_cast<std::int32_t>(j), armI, armJ,
-                          f.force, f.normalDamping, f.tangentialDamping, f.friction,
-                          f.rollingTorque});
-            }
-        }
-        // implicit barrier: all buffers complete; now sum them into the particles
+        PairSweep sweep{p,
+                        off.data(),
+                        nlist_.neighbours().data(),
+                        nlist_.history().data(),
+                        off.empty() ? 0 : off.size() - 1,
+                        lawOfTypes.data(),
+                        nm,
+                        dt,
+                        trackEnergy,
+                        F,
+                        T,
+                        tl.counter};
+        kernel(sweep);
+        // implicit barrier at the end of the kernel's loop: all buffers complete; sum them
         if (nThreads > 1) {
 #pragma omp for schedule(static)
             for (std::size_t i = 0; i < n; ++i)
@@ -269,17 +260,18 @@ void Simulation::pairContacts() {
 }
 
 void Simulation::wallContacts() {
-    // Parallel over particles: a wall contact loads only its particle (and the wall, summed per
-    // thread), and its history lives in the particle's own slots.
+    // Parallel over the particles that have wall candidates: a wall contact loads only its
+    // particle (and the wall, summed per thread), and its history lives in the candidate.
     ParticleStore& p = particles;
     const int nm = static_cast<int>(materials.size());
-    const std::size_t n = p.size();
     const std::size_t nw = walls.size();
     wallForce_.assign(nw, Vec3::Zero());
     wallTorque_.assign(nw, Vec3::Zero());
-    if (wallSlots_.size() != n) wallSlots_.resize(n);
     if (nw == 0) return;
     const int nThreads = static_cast<int>(threadLocal_.size());
+    const std::vector<std::uint32_t>& rows = wallList_.rows();
+    std::vector<WallCandidate>& cand = wallList_.candidates();
+    const std::size_t nRows = rows.empty() ? 0 : rows.size() - 1;
 
 #pragma omp parallel num_threads(nThreads)
     {
@@ -288,13 +280,14 @@ void Simulation::wallContacts() {
         tl.wallTorque.assign(nw, Vec3::Zero());
         WallTouch touch[Wall::kMaxTouches];
 #pragma omp for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) {
-            WallSlots& old = wallSlots_[i];
-            WallSlots next;
-            int used = 0;
-            for (std::size_t w = 0; w < nw; ++w) {
+        for (std::size_t r = 0; r < nRows; ++r)
+            for (std::uint32_t c = rows[r]; c < rows[r + 1]; ++c) {
+                WallCandidate& wc = cand[c];
+                const std::size_t i = wc.particle;
+                const auto w = static_cast<std::size_t>(wc.wall);
                 const Wall& wall = *walls[w];
                 const int nt = wall.touchesOf(p, i, touch);
+                std::array<WallTouchHistory, Wall::kMaxTouches> next{};
                 for (int k = 0; k < nt; ++k) {
                     const WallTouch& t = touch[k];
                     ContactGeometry g;
@@ -307,20 +300,15 @@ void Simulation::wallContacts() {
                     g.effRadius = t.effRadius;
                     g.effMass = p.mass[i];
 
-                    // the history of this (wall, element) from the last step, or a fresh one
-                    ContactHistory h;
-                    for (const WallSlot& sl : old.slot)
-                        if (sl.wall == static_cast<std::int32_t>(w) && sl.element == t.element) {
-                            h = sl.history;
+                    // the history of this element from the last step, or a fresh one
+                    next[k].element = t.element;
+                    for (const WallTouchHistory& old : wc.touch)
+                        if (old.element == t.element) {
+                            next[k].history = old.history;
                             break;
                         }
-                    h.touching = true;
                     const ContactLaw* law = laws[lawIndex[p.type[i] * nm + wall.material()]].get();
-                    const ContactForce f = law->evaluate(g, h, dt);
-                    if (used < WallSlots::kSlots)
-                        next.slot[used++] = {static_cast<std::int32_t>(w), t.element, h};
-                    else
-                        ++tl.droppedWallHistory;
+                    const ContactForce f = law->evaluate(g, next[k].history, dt);
 
                     p.force[i] += f.force;
                     p.torque[i] += armI.cross(f.force) + f.rollingTorque;
@@ -328,15 +316,16 @@ void Simulation::wallContacts() {
                     tl.wallTorque[w] -=
                         (point - wall.motion().origin).cross(f.force) + f.rollingTorque;
 
-                    ++tl.stats.wallContacts;
-                    tl.count(t.overlap / (2.0 * p.radius[i]), f, trackEnergy,
-                             {static_cast<std::uint32_t>(i), -1 - static_cast<std::int32_t>(w),
-                              armI, Vec3::Zero(), f.force, f.normalDamping, f.tangentialDamping,
-                              f.friction, f.rollingTorque});
+                    ++tl.counter.stats.wallContacts;
+                    tl.counter.count(t.overlap / (2.0 * p.radius[i]), f);
+                    if (trackEnergy)
+                        tl.counter.book(f, {static_cast<std::uint32_t>(i),
+                                            -1 - static_cast<std::int32_t>(w), armI, Vec3::Zero(),
+                                            f.force, f.normalDamping, f.tangentialDamping,
+                                            f.friction, f.rollingTorque});
                 }
+                wc.touch = next; // touches that ended are forgotten
             }
-            old = next; // contacts that ended are forgotten
-        }
     }
 }
 
@@ -372,7 +361,7 @@ void Simulation::bookEnergy() {
     std::vector<EnergyTally> partial(nThreads);
 #pragma omp parallel for schedule(static, 1) num_threads(nThreads)
     for (int t = 0; t < nThreads; ++t)
-        bookRecords(threadLocal_[t].records, partial[t]);
+        bookRecords(threadLocal_[t].counter.records, partial[t]);
     for (const EnergyTally& e : partial) {
         tally_.normalDamping += e.normalDamping;
         tally_.tangentialDamping += e.tangentialDamping;

@@ -11,7 +11,9 @@
 #include "contact/ContactLaw.hpp"
 #include "neighbour/NeighbourList.hpp"
 #include "particles/ParticleStore.hpp"
+#include "sim/PairSweep.hpp"
 #include "walls/Wall.hpp"
+#include "walls/WallContactList.hpp"
 
 #include <algorithm>
 #include <array>
@@ -35,32 +37,11 @@ struct EnergyTally {
     double dissipated() const { return normalDamping + tangentialDamping + friction + rolling; }
 };
 
-/// Contact statistics of the last step.
-struct ContactStats {
-    std::size_t contacts = 0; ///< particle-particle and particle-wall
-    std::size_t wallContacts = 0;
-    double meanOverlap = 0.0; ///< mean of overlap / smaller diameter
-    double maxOverlap = 0.0;
-    double elasticEnergy = 0.0; ///< stored in all springs
-};
-
 /// Snapshot of the energy budget at the current step.
 struct EnergyBudget {
     double translational, rotational, potential, elastic;
     EnergyTally tally;
     double total() const { return translational + rotational + potential + elastic; }
-};
-
-/// A wall contact a particle carries from step to step: which wall and element, and its history.
-struct WallSlot {
-    std::int32_t wall = -1; ///< -1: free slot
-    std::int32_t element = 0;
-    ContactHistory history;
-};
-/// The wall contacts of one particle, stored beside the particle arrays and re-ordered with them.
-struct WallSlots {
-    static constexpr int kSlots = 6;
-    std::array<WallSlot, kSlots> slot;
 };
 
 class Simulation {
@@ -80,6 +61,9 @@ class Simulation {
     /// re-order particles along the cell grid at the first neighbour rebuild this many steps
     /// after the last re-order (memory locality); 0 disables
     std::int64_t sortInterval = 1000;
+    /// OpenMP threads used: at most one per this many particles (and at most the OpenMP
+    /// maximum), so that small systems are not slowed down by parallel start-up and barriers
+    std::size_t minParticlesPerThread = 500;
 
     /// Sets the law for a material pair (both orders).
     void setLaw(int a, int b, std::unique_ptr<ContactLaw> law);
@@ -107,11 +91,9 @@ class Simulation {
     NeighbourList& neighbourList() { return nlist_; }
     const NeighbourList& neighbourList() const { return nlist_; }
 
-    /// wall contacts beyond WallSlots::kSlots per particle whose history was not kept
-    std::size_t droppedWallHistory() const { return droppedWallHistory_; }
-    /// wall contact history, one entry per particle (same order as the particle arrays)
-    std::vector<WallSlots>& wallSlots() { return wallSlots_; }
-    const std::vector<WallSlots>& wallSlots() const { return wallSlots_; }
+    /// particle-wall candidates and their contact history
+    WallContactList& wallContactList() { return wallList_; }
+    const WallContactList& wallContactList() const { return wallList_; }
 
     /// Per-wall force and torque (about the wall's motion origin) of the last step, on the wall.
     const std::vector<Vec3>& wallForces() const { return wallForce_; }
@@ -143,43 +125,21 @@ class Simulation {
     void pairContacts();
     void wallContacts();
     void bookEnergy();
-    struct ContactRecord;
     void bookRecords(const std::vector<ContactRecord>& records, EnergyTally& t) const;
+    PairKernel pairKernel() const;
+    void chooseThreads();
+    int nThreads_ = 1;
 
-    struct ContactRecord {
-        std::uint32_t i;
-        std::int32_t j;  ///< particle index, or -1 - wall index for a wall
-        Vec3 armI, armJ; ///< centre to contact point
-        Vec3 force;      ///< total on i
-        Vec3 normalDamping, tangentialDamping, friction, rollingTorque;
-    };
-
-    /// per-thread scratch of the pair loop
+    /// per-thread scratch of the contact loops
     struct ThreadLocal {
-        std::vector<Vec3> force, torque;
+        std::vector<Vec3> force, torque; ///< pair loads of threads > 0, summed afterwards
         std::vector<Vec3> wallForce, wallTorque;
-        std::vector<ContactRecord> records;
-        ContactStats stats;
-        double slip = 0.0;
-        std::size_t droppedWallHistory = 0;
-        /// statistics of one evaluated contact, and its record for the energy books
-        void count(double overlapFrac, const ContactForce& f, bool energy,
-                   const ContactRecord& r) {
-            ++stats.contacts;
-            stats.meanOverlap += overlapFrac;
-            stats.maxOverlap = std::max(stats.maxOverlap, overlapFrac);
-            stats.elasticEnergy += f.elasticEnergy;
-            if (energy) {
-                slip += f.slipDissipation;
-                records.push_back(r);
-            }
-        }
+        ContactCounter counter;
     };
-    std::size_t droppedWallHistory_ = 0;
     std::vector<ThreadLocal> threadLocal_;
 
     NeighbourList nlist_;
-    std::vector<WallSlots> wallSlots_;
+    WallContactList wallList_;
     std::vector<Vec3> wallForce_, wallTorque_;
     EnergyTally tally_;
     ContactStats stats_;

@@ -17,8 +17,8 @@ struct WallTouch {
     std::uint32_t particle = 0;
     std::int32_t element = 0; ///< which face or triangle: part of the history key
     Vec3 normal;              ///< unit, from the wall into the particle
-    double overlap = 0.0;
-    double effRadius = 0.0; ///< curvature-corrected radius for Hertz (r for flat faces)
+    double overlap = 0.0;     ///< negative: a gap (only reported when a margin is asked for)
+    double effRadius = 0.0;   ///< curvature-corrected radius for Hertz (r for flat faces)
 };
 
 class Wall {
@@ -35,12 +35,19 @@ class Wall {
     /// Places the wall at time t (moving walls change their geometry).
     virtual void setTime(double t) = 0;
 
+    /// True when the motion moves the shape itself, not only its surface (a drum turning about
+    /// its own axis does not): such a wall's candidate contacts are found afresh every step.
+    virtual bool shapeMoves() const { return false; }
+
     /// Most touches one particle can have with one wall.
     static constexpr int kMaxTouches = 4;
 
-    /// Writes the touches of particle i into out[0..n) and returns n (<= kMaxTouches). A pure
-    /// query, safe to call from several threads at once.
-    virtual int touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out) const = 0;
+    /// Writes the touches of particle i into out[0..n) and returns n (<= kMaxTouches): every
+    /// element whose gap to the particle's surface is below `margin` (overlap > -margin), so
+    /// margin 0 gives the contacts and margin = skin the candidates of a neighbour-list period.
+    /// A pure query, safe to call from several threads at once.
+    virtual int touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out,
+                          double margin = 0.0) const = 0;
 
     /// Velocity of the wall surface at world point x.
     Vec3 surfaceVelocity(const Vec3& x) const { return motion_.velocityAt(x); }
@@ -57,7 +64,9 @@ class PlaneWall final : public Wall {
     PlaneWall(std::string name, int material, Motion m, Vec3 point, Vec3 normal);
     std::string kind() const override { return "plane"; }
     void setTime(double t) override;
-    int touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out) const override;
+    bool shapeMoves() const override;
+    int touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out,
+                  double margin) const override;
 
   private:
     Vec3 p0_, n0_; ///< reference geometry
@@ -70,7 +79,8 @@ class BoxWall final : public Wall {
     BoxWall(std::string name, int material, Vec3 lo, Vec3 hi);
     std::string kind() const override { return "box"; }
     void setTime(double) override {}
-    int touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out) const override;
+    int touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out,
+                  double margin) const override;
 
   private:
     Vec3 lo_, hi_;
@@ -85,7 +95,8 @@ class CylinderWall final : public Wall {
                  double length, bool capped);
     std::string kind() const override { return "cylinder"; }
     void setTime(double) override {}
-    int touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out) const override;
+    int touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out,
+                  double margin) const override;
     double radius() const { return radius_; }
 
   private:

@@ -16,10 +16,17 @@ void PlaneWall::setTime(double t) {
     n_ = motion_.rotationAt(t) * n0_;
 }
 
-int PlaneWall::touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out) const {
+bool PlaneWall::shapeMoves() const {
+    // a turn about an axis along the normal maps the plane onto itself
+    if (motion_.kind == Motion::Kind::Static || motion_.omega == 0.0) return false;
+    return motion_.axis.cross(n0_).norm() > 1e-12;
+}
+
+int PlaneWall::touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out,
+                         double margin) const {
     const double d = (p.x[i] - p_).dot(n_);
     const double overlap = p.radius[i] - d;
-    if (!(overlap > 0.0 && d > -p.radius[i])) return 0; // behind the plane by more than r
+    if (!(overlap > -margin && d > -p.radius[i] - margin)) return 0; // behind by more than r
     out[0] = {static_cast<std::uint32_t>(i), 0, n_, overlap, p.radius[i]};
     return 1;
 }
@@ -30,9 +37,9 @@ BoxWall::BoxWall(std::string name, int material, Vec3 lo, Vec3 hi)
         throw CaseError("box wall '" + name_ + "': max must exceed min in every direction");
 }
 
-int BoxWall::touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out) const {
+int BoxWall::touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out, double margin) const {
     // at most one face per axis: a particle smaller than the box touches three faces at a corner
-    const double r = p.radius[i];
+    const double r = p.radius[i] + margin;
     int n = 0;
     for (int a = 0; a < 3; ++a) {
         const double dLo = p.x[i][a] - lo_[a];
@@ -40,10 +47,12 @@ int BoxWall::touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out) co
         Vec3 normal = Vec3::Zero();
         if (dLo < r && dLo <= dHi) {
             normal[a] = 1.0;
-            out[n++] = {static_cast<std::uint32_t>(i), 2 * a, normal, r - dLo, r};
+            out[n++] = {static_cast<std::uint32_t>(i), 2 * a, normal, p.radius[i] - dLo,
+                        p.radius[i]};
         } else if (dHi < r) {
             normal[a] = -1.0;
-            out[n++] = {static_cast<std::uint32_t>(i), 2 * a + 1, normal, r - dHi, r};
+            out[n++] = {static_cast<std::uint32_t>(i), 2 * a + 1, normal, p.radius[i] - dHi,
+                        p.radius[i]};
         }
     }
     return n;
@@ -56,22 +65,23 @@ CylinderWall::CylinderWall(std::string name, int material, Motion m, Vec3 base, 
     if (!(radius > 0.0)) throw CaseError("cylinder wall '" + name_ + "': radius must be > 0");
 }
 
-int CylinderWall::touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out) const {
+int CylinderWall::touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out,
+                            double margin) const {
     const double r = p.radius[i];
     const Vec3 rel = p.x[i] - base_;
     const double s = rel.dot(axis_);
     const Vec3 radial = rel - s * axis_;
     const double d = radial.norm();
     int n = 0;
-    if (d + r > radius_ && d > 0.0) {
+    if (d + r > radius_ - margin && d > 0.0) {
         // concave shell: the effective radius of curvature is 1 / (1/r - 1/R)
         const double effR = r < radius_ ? r * radius_ / (radius_ - r) : r;
         out[n++] = {static_cast<std::uint32_t>(i), 0, Vec3(-radial / d), d + r - radius_, effR};
     }
     if (capped_) {
-        if (s < r && s <= length_ - s)
+        if (s < r + margin && s <= length_ - s)
             out[n++] = {static_cast<std::uint32_t>(i), 1, axis_, r - s, r};
-        else if (length_ - s < r)
+        else if (length_ - s < r + margin)
             out[n++] = {static_cast<std::uint32_t>(i), 2, Vec3(-axis_), r - (length_ - s), r};
     }
     return n;

@@ -1,0 +1,177 @@
+// The particle-pair force loop, written once and compiled for each contact law.
+//
+// A law's file instantiates sweepPairs<ItsLaw> (one line, see LinearSpringDashpot.cpp), so the
+// compiler sees the law's evaluate() inside the loop: no virtual call per contact, and the energy
+// parts of ContactForce vanish when no energy books are kept. sweepPairs<ContactLaw> is the
+// generic loop used when the particle pairs of a case mix law classes.
+//
+// Called from inside an OpenMP parallel region by every thread: the `omp for` splits the rows
+// of the half neighbour list into static blocks. Each thread adds into its own force buffers.
+#pragma once
+
+#include "contact/ContactLaw.hpp"
+#include "particles/ParticleStore.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <type_traits>
+#include <vector>
+
+namespace dem {
+
+/// Contact statistics of one step (particle-particle and particle-wall).
+struct ContactStats {
+    std::size_t contacts = 0; ///< particle-particle and particle-wall
+    std::size_t wallContacts = 0;
+    double meanOverlap = 0.0; ///< mean of overlap / smaller diameter
+    double maxOverlap = 0.0;
+    double elasticEnergy = 0.0; ///< stored in all springs
+};
+
+/// What the energy books need of one contact: its bodies, arms and dissipative force parts.
+struct ContactRecord {
+    std::uint32_t i;
+    std::int32_t j;  ///< particle index, or -1 - wall index for a wall
+    Vec3 armI, armJ; ///< centre to contact point
+    Vec3 force;      ///< total on i
+    Vec3 normalDamping, tangentialDamping, friction, rollingTorque;
+};
+
+/// One thread's statistics and energy records of the step.
+struct ContactCounter {
+    ContactStats stats;
+    double slip = 0.0; ///< spring energy released while sliding, J
+    std::vector<ContactRecord> records;
+
+    void clear() {
+        stats = ContactStats{};
+        slip = 0.0;
+        records.clear();
+    }
+    void count(double overlapFrac, const ContactForce& f) {
+        ++stats.contacts;
+        stats.meanOverlap += overlapFrac;
+        stats.maxOverlap = std::max(stats.maxOverlap, overlapFrac);
+        stats.elasticEnergy += f.elasticEnergy;
+    }
+    void book(const ContactForce& f, const ContactRecord& r) {
+        slip += f.slipDissipation;
+        records.push_back(r);
+    }
+};
+
+/// Everything one thread's share of the pair loop reads and writes.
+struct PairSweep {
+    const ParticleStore& p;
+    const std::uint32_t* offset; ///< CSR rows of the half neighbour list
+    const std::uint32_t* neighbour;
+    ContactHistory* history; ///< beside each pair
+    std::size_t rows;
+    const ContactLaw* const* lawOfTypes; ///< [type_i * nTypes + type_j]
+    int nTypes;
+    double dt;
+    bool energy; ///< keep records for the energy books
+    Vec3* force; ///< this thread's buffers
+    Vec3* torque;
+    ContactCounter& counter;
+};
+
+namespace detail {
+
+/// The law's non-virtual compute() where the class has one, else the virtual evaluate().
+template <class Law>
+DEM_ALWAYS_INLINE ContactForce evaluateLaw(const Law& law, const ContactGeometry& g,
+                                           ContactHistory& h, double dt) {
+    if constexpr (std::is_same_v<Law, ContactLaw>)
+        return law.evaluate(g, h, dt);
+    else
+        return law.compute(g, h, dt);
+}
+
+/// pairs of a row examined together (rows of large particles among small ones are long)
+constexpr std::uint32_t kChunk = 64;
+
+template <class Law, bool Energy> void sweepPairsImpl(PairSweep& s) {
+    const ParticleStore& p = s.p;
+    const Vec3* x = p.x.data();
+    const Vec3* v = p.v.data();
+    const Vec3* w = p.omega.data();
+    const double* rad = p.radius.data();
+    const double* mass = p.mass.data();
+    const int* type = p.type.data();
+    Vec3* F = s.force;
+    Vec3* T = s.torque;
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < s.rows; ++i) {
+        const Vec3 xi = x[i], vi = v[i], wi = w[i];
+        const double ri = rad[i], mi = mass[i];
+        const ContactLaw* const* lawRow = s.lawOfTypes + type[i] * s.nTypes;
+        Vec3 Fi = Vec3::Zero(), Ti = Vec3::Zero(); // i's loads, added once after its row
+        // Two passes over the row, a chunk at a time: first pick the pairs that touch (without a
+        // branch: about half the pairs of a dense bed touch, so the branch would mispredict
+        // often), then evaluate those.
+        for (std::uint32_t k0 = s.offset[i]; k0 < s.offset[i + 1]; k0 += kChunk) {
+            const std::uint32_t k1 = std::min<std::uint32_t>(s.offset[i + 1], k0 + kChunk);
+            std::uint32_t touching[kChunk];
+            unsigned m = 0;
+            for (std::uint32_t k = k0; k < k1; ++k) {
+                const double rs = ri + rad[s.neighbour[k]];
+                const bool t = (xi - x[s.neighbour[k]]).squaredNorm() < rs * rs;
+                touching[m] = k;
+                m += t;
+                // apart: the next touch starts fresh (a multiply, not a branch)
+                s.history[k].tangentialSpring *= static_cast<double>(t);
+            }
+            for (unsigned c = 0; c < m; ++c) {
+                const std::uint32_t k = touching[c];
+                const std::uint32_t j = s.neighbour[k];
+                const Vec3 d = xi - x[j];
+                const double rj = rad[j];
+                const double rs = ri + rj;
+                const double dist = std::sqrt(d.squaredNorm());
+                ContactGeometry g;
+                g.normal = dist > 0.0 ? Vec3(d * (1.0 / dist)) : Vec3::UnitZ();
+                g.overlap = rs - dist;
+                // Contact point in the middle of the overlap: arms -ai n from i, +aj n from j. Then
+                // vRel = vi + wi x (-ai n) - vj - wj x (aj n) = vi - vj - (ai wi + aj wj) x n.
+                const double ai = ri - 0.5 * g.overlap, aj = rj - 0.5 * g.overlap;
+                g.vRel = vi - v[j] - (ai * wi + aj * w[j]).cross(g.normal);
+                g.omegaRel = wi - w[j];
+                g.effRadius = ri * rj / rs;
+                g.effMass = mi * mass[j] / (mi + mass[j]);
+
+                const Law& law = static_cast<const Law&>(*lawRow[type[j]]);
+                const ContactForce f = evaluateLaw(law, g, s.history[k], s.dt);
+
+                // torques: arm x F with both arms along n, so one cross product serves both
+                const Vec3 nxf = g.normal.cross(f.force);
+                Fi += f.force;
+                F[j] -= f.force;
+                Ti += -ai * nxf + f.rollingTorque;
+                T[j] -= aj * nxf + f.rollingTorque;
+
+                s.counter.count(g.overlap / (2.0 * std::min(ri, rj)), f);
+                if constexpr (Energy)
+                    s.counter.book(f, {static_cast<std::uint32_t>(i), static_cast<std::int32_t>(j),
+                                       Vec3(-ai * g.normal), Vec3(aj * g.normal), f.force,
+                                       f.normalDamping, f.tangentialDamping, f.friction,
+                                       f.rollingTorque});
+            }
+        }
+        F[i] += Fi;
+        T[i] += Ti;
+    }
+}
+
+} // namespace detail
+
+/// The pair loop for law class Law: every law of the sweep must be a Law (or derived from it).
+template <class Law> void sweepPairs(PairSweep& s) {
+    if (s.energy)
+        detail::sweepPairsImpl<Law, true>(s);
+    else
+        detail::sweepPairsImpl<Law, false>(s);
+}
+
+} // namespace dem
