@@ -3,11 +3,17 @@
 
 #include "contact/HertzMindlin.hpp"
 #include "contact/LinearSpringDashpot.hpp"
+#include "creation/ParticleCreation.hpp"
 #include "sim/Simulation.hpp"
 
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <memory>
+#include <random>
+#include <sstream>
 #include <string>
+#include <sys/wait.h>
 
 namespace demtest {
 
@@ -32,12 +38,61 @@ inline void setLinearLaw(dem::Simulation& s, double kn, double e, double mu, dou
     s.setLaw(0, 1, std::make_unique<dem::LinearSpringDashpot>(p));
 }
 
+/// A gas in the box [0, L]^3 with a box wall (material 1) around it: for each (diameter, count)
+/// that many spheres of material 0 (density 2500) at random, non-overlapping places. Velocity
+/// components are normal with deviation sigmaV; then, if spinScale > 0, spin components are
+/// spinScale (rad/s per m/s) times draws of the same distribution. All from one generator
+/// seeded with `seed`, in that order.
+inline void fillBoxedGas(dem::Simulation& s, double L,
+                         const std::vector<std::pair<double, std::size_t>>& sizes, unsigned seed,
+                         double sigmaV, double spinScale = 0.0) {
+    using dem::Vec3;
+    s.walls.push_back(std::make_unique<dem::BoxWall>("box", 1, Vec3::Zero(), Vec3::Constant(L)));
+    std::mt19937_64 rng(seed);
+    for (const auto& [d, count] : sizes) {
+        dem::FillRequest req;
+        req.region = dem::Region::box(Vec3::Zero(), Vec3::Constant(L));
+        req.sizes = dem::SizeDistribution::fixed(d);
+        req.density = 2500.0;
+        req.count = count;
+        dem::fillRegion(s.particles, req, rng, "test");
+    }
+    std::normal_distribution<double> nd(0.0, sigmaV);
+    for (auto& v : s.particles.v)
+        v = Vec3(nd(rng), nd(rng), nd(rng));
+    if (spinScale > 0.0)
+        for (auto& w : s.particles.omega)
+            w = spinScale * Vec3(nd(rng), nd(rng), nd(rng));
+}
+
 /// A fresh empty directory under the build tree's temp area.
 inline std::filesystem::path freshDir(const std::string& name) {
     const auto d = std::filesystem::temp_directory_path() / ("demfoam_test_" + name);
     std::filesystem::remove_all(d);
     std::filesystem::create_directories(d);
     return d;
+}
+
+/// The whole of a file as a string (empty if it cannot be read).
+inline std::string readText(const std::filesystem::path& p) {
+    std::ifstream f(p, std::ios::binary);
+    std::ostringstream s;
+    s << f.rdbuf();
+    return s.str();
+}
+
+/// s quoted for /bin/sh.
+inline std::string shellQuote(const std::string& s) {
+    std::string r = "'";
+    for (char c : s)
+        r += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return r + "'";
+}
+
+/// Runs a shell command; its exit status, or -1 if it did not exit normally.
+inline int shell(const std::string& cmd) {
+    const int st = std::system(cmd.c_str());
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
 } // namespace demtest

@@ -17,24 +17,9 @@ namespace {
 
 const std::string kDemPlot = std::string(DEM_SOURCE_DIR) + "/tools/demPlot";
 
-std::string q(const std::string& s) {
-    std::string r = "'";
-    for (char c : s)
-        r += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return r + "'";
-}
-
-int sh(const std::string& cmd) {
-    const int st = std::system(cmd.c_str());
-    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
-
-std::string readText(const fs::path& p) {
-    std::ifstream f(p, std::ios::binary);
-    std::ostringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
+using demtest::readText;
+const auto& q = demtest::shellQuote;
+const auto& sh = demtest::shell;
 
 bool isPng(const fs::path& p) {
     static const std::string sig("\x89PNG\r\n\x1a\n", 8);

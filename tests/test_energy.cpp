@@ -20,20 +20,7 @@ std::unique_ptr<Simulation> gas(double e, double mu, double stepsPerCollision, b
                                 double rolling = 0.0) {
     auto s = demtest::makeSim(2500.0);
     demtest::setLinearLaw(*s, 1e4, e, mu, rolling);
-    const double L = 0.06;
-    s->walls.push_back(std::make_unique<BoxWall>("box", 1, Vec3::Zero(), Vec3::Constant(L)));
-    FillRequest req;
-    req.region = Region::box(Vec3::Zero(), Vec3::Constant(L));
-    req.sizes = SizeDistribution::fixed(0.005);
-    req.density = 2500.0;
-    req.count = 300;
-    std::mt19937_64 rng(3);
-    fillRegion(s->particles, req, rng, "test");
-    std::normal_distribution<double> nd(0.0, 1.0 / std::sqrt(3.0));
-    for (auto& v : s->particles.v)
-        v = Vec3(nd(rng), nd(rng), nd(rng));
-    for (auto& w : s->particles.omega)
-        w = 100.0 * Vec3(nd(rng), nd(rng), nd(rng));
+    demtest::fillBoxedGas(*s, 0.06, {{0.005, 300}}, 3, 1.0 / std::sqrt(3.0), 100.0);
     if (gravity) s->gravity = Vec3(0, 0, -9.81);
     s->dt = s->minCollisionTime(1.0) / stepsPerCollision;
     s->skin = 0.001;

@@ -20,18 +20,7 @@ namespace {
 std::map<ParticleId, Vec3> run(std::int64_t sortInterval, int threads, int steps) {
     auto s = demtest::makeSim(2500.0);
     demtest::setLinearLaw(*s, 1e4, 0.7, 0.5, 0.02);
-    const double L = 0.04;
-    s->walls.push_back(std::make_unique<BoxWall>("box", 1, Vec3::Zero(), Vec3::Constant(L)));
-    FillRequest req;
-    req.region = Region::box(Vec3::Zero(), Vec3::Constant(L));
-    req.sizes = SizeDistribution::fixed(0.004);
-    req.density = 2500.0;
-    req.count = 200;
-    std::mt19937_64 rng(9);
-    fillRegion(s->particles, req, rng, "test");
-    std::normal_distribution<double> nd(0.0, 0.5);
-    for (auto& v : s->particles.v)
-        v = Vec3(nd(rng), nd(rng), nd(rng));
+    demtest::fillBoxedGas(*s, 0.04, {{0.004, 200}}, 9, 0.5);
     s->gravity = Vec3(0, 0, -9.81);
     s->dt = s->minCollisionTime(1.0) / 30;
     s->skin = 0.0002; // rebuild (and with sortInterval 1, re-order) often

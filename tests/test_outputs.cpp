@@ -75,26 +75,13 @@ void writeText(const fs::path& p, const std::string& s) {
     f << s;
 }
 
-std::string readText(const fs::path& p) {
-    std::ifstream f(p, std::ios::binary);
-    std::ostringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
-
-std::string shellQuote(const std::string& s) {
-    std::string q = "'";
-    for (char c : s)
-        q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
+using demtest::readText;
+using demtest::shellQuote;
 
 int runDem(const fs::path& dir, const std::string& extra = "") {
-    const std::string cmd = shellQuote(DEM_RUN_EXE) + " " + shellQuote(dir.string()) +
-                            " -threads 1 -quiet " + extra + " > " +
-                            shellQuote((dir / "log.txt").string()) + " 2>&1";
-    const int st = std::system(cmd.c_str());
-    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    return demtest::shell(shellQuote(DEM_RUN_EXE) + " " + shellQuote(dir.string()) +
+                          " -threads 1 -quiet " + extra + " > " +
+                          shellQuote((dir / "log.txt").string()) + " 2>&1");
 }
 
 // ---------------------------------------------------------------------------------------------

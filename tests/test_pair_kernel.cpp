@@ -3,8 +3,6 @@
 // forces and torques as the generic loop that calls the law through the vtable.
 #include "TestSupport.hpp"
 
-#include "creation/ParticleCreation.hpp"
-
 #include <gtest/gtest.h>
 
 #include <random>
@@ -62,22 +60,7 @@ std::vector<std::pair<Vec3, Vec3>> run(bool hertz, bool generic, bool energy) {
     };
     s->setLaw(0, 0, law());
     s->setLaw(0, 1, law());
-    const double L = 0.03;
-    s->walls.push_back(std::make_unique<BoxWall>("box", 1, Vec3::Zero(), Vec3::Constant(L)));
-    std::mt19937_64 rng(3);
-    for (const auto& [d, count] : {std::pair{0.004, 150}, std::pair{0.002, 600}}) {
-        FillRequest req;
-        req.region = Region::box(Vec3::Zero(), Vec3::Constant(L));
-        req.sizes = SizeDistribution::fixed(d);
-        req.density = 2500.0;
-        req.count = static_cast<std::size_t>(count);
-        fillRegion(s->particles, req, rng, "test");
-    }
-    std::normal_distribution<double> nd(0.0, 0.3);
-    for (std::size_t i = 0; i < s->particles.size(); ++i) {
-        s->particles.v[i] = Vec3(nd(rng), nd(rng), nd(rng));
-        s->particles.omega[i] = 100.0 * Vec3(nd(rng), nd(rng), nd(rng));
-    }
+    demtest::fillBoxedGas(*s, 0.03, {{0.004, 150}, {0.002, 600}}, 3, 0.3, 100.0);
     s->gravity = Vec3(0, 0, -9.81);
     s->dt = s->minCollisionTime(1.0) / 30;
     s->skin = 0.0004;

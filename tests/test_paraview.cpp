@@ -16,24 +16,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string q(const std::string& s) {
-    std::string r = "'";
-    for (char c : s)
-        r += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return r + "'";
-}
-
-int sh(const std::string& cmd) {
-    const int st = std::system(cmd.c_str());
-    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
-
-std::string readText(const fs::path& p) {
-    std::ifstream f(p, std::ios::binary);
-    std::ostringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
+using demtest::readText;
+const auto& q = demtest::shellQuote;
+const auto& sh = demtest::shell;
 
 bool have(const char* tool) {
     return sh(std::string("command -v ") + tool + " >/dev/null 2>&1") == 0;
