@@ -1,0 +1,43 @@
+#include "particles/RigidRotation.hpp"
+
+#include <cmath>
+
+namespace dem {
+
+namespace {
+
+/// Exact flow of the part L_k^2 / 2 I_k over h: the body turns about its own axis k at rate
+/// L_k / I_k; seen from the body, the other two components of L turn the opposite way.
+void turnAboutBodyAxis(int k, Quat& q, Vec3& Lb, const Vec3& I, double h) {
+    const double phi = Lb[k] / I[k] * h;
+    const double c = std::cos(phi), s = std::sin(phi);
+    const int u = (k + 1) % 3, v = (k + 2) % 3;
+    const double lu = Lb[u], lv = Lb[v];
+    Lb[u] = c * lu + s * lv;
+    Lb[v] = -s * lu + c * lv;
+    Vec3 axis = Vec3::Zero();
+    axis[k] = std::sin(0.5 * phi);
+    q = q * Quat(std::cos(0.5 * phi), axis.x(), axis.y(), axis.z());
+}
+
+} // namespace
+
+void freeRotation(Quat& q, Vec3& Lb, const Vec3& I, double dt) {
+    const double h = 0.5 * dt;
+    turnAboutBodyAxis(2, q, Lb, I, h);
+    turnAboutBodyAxis(1, q, Lb, I, h);
+    turnAboutBodyAxis(0, q, Lb, I, dt);
+    turnAboutBodyAxis(1, q, Lb, I, h);
+    turnAboutBodyAxis(2, q, Lb, I, h);
+    q.normalize();
+}
+
+void rotateRigidBody(Quat& q, Vec3& omega, const Vec3& I, const Vec3& torque, double dt) {
+    const Vec3 L = angularMomentum(q, omega, I) + 0.5 * dt * torque;
+    Vec3 Lb = q.conjugate() * L;
+    freeRotation(q, Lb, I, dt);
+    const Vec3 Lw = q * Lb + 0.5 * dt * torque;
+    omega = q * Vec3((q.conjugate() * Lw).cwiseQuotient(I));
+}
+
+} // namespace dem
