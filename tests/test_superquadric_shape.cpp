@@ -127,3 +127,34 @@ TEST(SuperquadricShape, RefusesConcaveAndDegenerateShapes) {
     EXPECT_NE(Superquadric::uniform(1, 1, 1, 80).problem().find("above 50"), std::string::npos);
     EXPECT_EQ(Superquadric::uniform(1, 2, 3, 2).problem(), "");
 }
+
+TEST_P(BlockyShape, SupportPointIsTheFarthestPointAlongTheDirection) {
+    const Superquadric s = GetParam();
+    std::mt19937_64 rng(6);
+    std::normal_distribution<double> nd(0, 1);
+    std::uniform_real_distribution<double> eta(-0.5 * kPi, 0.5 * kPi), om(-kPi, kPi);
+    std::vector<Vec3> samples(100000);
+    for (auto& x : samples)
+        x = s.surfacePoint(eta(rng), om(rng));
+    const double size = s.halfAxes.maxCoeff();
+    for (int k = 0; k < 200; ++k) {
+        Vec3 d(nd(rng), nd(rng), nd(rng));
+        if (k < 6) d = Vec3::Zero(), d[k % 3] = k < 3 ? 1.0 : -1.0; // the axes themselves
+        const Vec3 p = s.support(d);
+        ASSERT_NEAR(s.insideFunction(p), 1.0, 1e-9) << "support point off the surface";
+        double best = -1e300;
+        for (const Vec3& x : samples)
+            best = std::max(best, x.dot(d));
+        // no surface sample beats it; the sampled maximum comes close (sampling density)
+        EXPECT_GE(p.dot(d), best - 1e-12 * size * d.norm());
+        EXPECT_LT(p.dot(d) - best, 2e-2 * size * d.norm());
+    }
+}
+
+TEST(SuperquadricShape, SupportOfAnEllipsoidIsClosedForm) {
+    const Superquadric s = Superquadric::uniform(0.004, 0.002, 0.001, 2.0);
+    const Vec3 d(0.3, -0.8, 0.5);
+    const Vec3 a2 = s.halfAxes.cwiseProduct(s.halfAxes);
+    const Vec3 exact = a2.cwiseProduct(d) / std::sqrt(d.dot(a2.cwiseProduct(d)));
+    EXPECT_NEAR((s.support(d) - exact).norm(), 0.0, 1e-15);
+}

@@ -114,7 +114,7 @@ template <class IO, class Store> void scalarAndMotionArrays(IO& io, Store& p) {
         else
             (io.into(arrays), ...);
     };
-    each(p.type, p.radius, p.mass, p.invMass, p.invInertia, p.x, p.v, p.omega);
+    each(p.type, p.shape, p.radius, p.mass, p.invMass, p.invInertia, p.x, p.v, p.omega);
 }
 
 struct WallRecord {
@@ -193,6 +193,7 @@ void writeRestartData(const fs::path& file, const Simulation& sim, const Restart
     o.pod<std::int64_t>(p.nextId());
     o.vec(p.id);
     scalarAndMotionArrays(o, p);
+    o.vec(p.shapes);
     std::vector<double> q(4 * p.size());
     for (std::size_t i = 0; i < p.size(); ++i) {
         q[4 * i] = p.q[i].w(), q[4 * i + 1] = p.q[i].x(), q[4 * i + 2] = p.q[i].y(),
@@ -278,6 +279,10 @@ void readRestart(const fs::path& file, Simulation& sim, RestartExtras& extras) {
     p.resizeOwned(id.size());
     p.id.swap(id);
     scalarAndMotionArrays(in, p);
+    p.shapes = in.vec<ShapeEntry>();
+    for (const std::int32_t k : p.shape)
+        if (k >= static_cast<std::int32_t>(p.shapes.size()))
+            throw RunError(file.string() + ": restart file is corrupt (shape index)");
     const auto q = in.vec<double>();
     if (q.size() != 4 * p.size()) throw RunError(file.string() + ": restart file is corrupt");
     for (std::size_t i = 0; i < p.size(); ++i)

@@ -9,6 +9,7 @@ std::size_t ParticleStore::addSphere(ParticleId pid, int materialType, double r,
     const double m = sphereMass(r, density);
     id.push_back(pid);
     type.push_back(materialType);
+    shape.push_back(-1);
     radius.push_back(r);
     mass.push_back(m);
     invMass.push_back(1.0 / m);
@@ -23,19 +24,32 @@ std::size_t ParticleStore::addSphere(ParticleId pid, int materialType, double r,
     return nOwned_++;
 }
 
+std::size_t ParticleStore::addSuperquadric(ParticleId pid, int materialType, const Superquadric& s,
+                                           double density, const Vec3& pos, const Quat& orientation,
+                                           const Vec3& vel, const Vec3& angVel) {
+    // particles of one shape share its entry
+    std::size_t k = 0;
+    for (; k < shapes.size(); ++k) {
+        const Superquadric& g = shapes[k].geometry;
+        if (g.halfAxes == s.halfAxes && g.n1 == s.n1 && g.n2 == s.n2) break;
+    }
+    if (k == shapes.size()) shapes.push_back({s, shapeProperties(s)});
+    const ShapeProperties& sp = shapes[k].properties;
+    const std::size_t i = addSphere(pid, materialType, sp.boundingRadius, 1.0, pos, vel, angVel);
+    shape[i] = static_cast<std::int32_t>(k);
+    mass[i] = density * sp.volume;
+    invMass[i] = 1.0 / mass[i];
+    invInertia[i] = 0.0;
+    q[i] = orientation.normalized();
+    return i;
+}
+
 void ParticleStore::resizeOwned(std::size_t n) {
-    id.resize(n);
-    type.resize(n);
-    radius.resize(n);
-    mass.resize(n);
-    invMass.resize(n);
-    invInertia.resize(n);
-    x.resize(n);
-    v.resize(n);
-    omega.resize(n);
-    q.resize(n, Quat::Identity());
-    force.resize(n);
-    torque.resize(n);
+    forEachArray([n](auto& a) { a.resize(n); });
+    for (Quat& r : q)
+        r = Quat::Identity(); // Eigen leaves a default quaternion unset
+    for (std::int32_t& s : shape)
+        s = -1;
     nOwned_ = n;
     for (const ParticleId i : id)
         nextId_ = std::max(nextId_, i + 1);
@@ -55,49 +69,16 @@ template <class T> void permute(std::vector<T>& a, const std::vector<std::size_t
 } // namespace
 
 void ParticleStore::removeSwap(std::size_t i) {
-    swapLast(id, i);
-    swapLast(type, i);
-    swapLast(radius, i);
-    swapLast(mass, i);
-    swapLast(invMass, i);
-    swapLast(invInertia, i);
-    swapLast(x, i);
-    swapLast(v, i);
-    swapLast(omega, i);
-    swapLast(q, i);
-    swapLast(force, i);
-    swapLast(torque, i);
+    forEachArray([i](auto& a) { swapLast(a, i); });
     --nOwned_;
 }
 
 void ParticleStore::reorder(const std::vector<std::size_t>& order) {
-    permute(id, order);
-    permute(type, order);
-    permute(radius, order);
-    permute(mass, order);
-    permute(invMass, order);
-    permute(invInertia, order);
-    permute(x, order);
-    permute(v, order);
-    permute(omega, order);
-    permute(q, order);
-    permute(force, order);
-    permute(torque, order);
+    forEachArray([&order](auto& a) { permute(a, order); });
 }
 
 void ParticleStore::reserve(std::size_t n) {
-    id.reserve(n);
-    type.reserve(n);
-    radius.reserve(n);
-    mass.reserve(n);
-    invMass.reserve(n);
-    invInertia.reserve(n);
-    x.reserve(n);
-    v.reserve(n);
-    omega.reserve(n);
-    q.reserve(n);
-    force.reserve(n);
-    torque.reserve(n);
+    forEachArray([n](auto& a) { a.reserve(n); });
 }
 
 void ParticleStore::clear() {

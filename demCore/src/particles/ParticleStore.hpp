@@ -6,21 +6,29 @@
 #pragma once
 
 #include "core/Types.hpp"
+#include "shapes/Superquadric.hpp"
 
 #include <vector>
 
 namespace dem {
+
+/// A shape particles refer to, with its mass properties per unit density.
+struct ShapeEntry {
+    Superquadric geometry;
+    ShapeProperties properties;
+};
 
 struct ParticleStore {
     // identity
     std::vector<ParticleId> id;
     std::vector<int> type; ///< material index
 
-    // shape and mass (spheres now; shape index for superquadrics later)
-    std::vector<double> radius;
+    // shape and mass
+    std::vector<std::int32_t> shape; ///< -1: a sphere; else an index into `shapes`
+    std::vector<double> radius;      ///< sphere radius, or the shape's bounding radius
     std::vector<double> mass;
     std::vector<double> invMass;
-    std::vector<double> invInertia; ///< 1 / (2/5 m r^2) for spheres
+    std::vector<double> invInertia; ///< spheres: 1 / (2/5 m r^2); other shapes: 0 (see below)
 
     // kinematics
     std::vector<Vec3> x;     ///< centre position
@@ -32,13 +40,29 @@ struct ParticleStore {
     std::vector<Vec3> force;
     std::vector<Vec3> torque;
 
+    /// the shapes of the non-spherical particles (shared by particles of equal shape)
+    std::vector<ShapeEntry> shapes;
+
     std::size_t size() const { return id.size(); }
+    bool isSphere(std::size_t i) const { return shape[i] < 0; }
+    /// principal moments of inertia of particle i about its body axes
+    Vec3 principalInertia(std::size_t i) const {
+        if (shape[i] < 0) return Vec3::Constant(1.0 / invInertia[i]);
+        const ShapeProperties& sp = shapes[static_cast<std::size_t>(shape[i])].properties;
+        return sp.principalInertia * (mass[i] / sp.volume);
+    }
     std::size_t nOwned() const { return nOwned_; }
 
     /// Appends an owned sphere; returns its index.
     std::size_t addSphere(ParticleId pid, int materialType, double r, double density,
                           const Vec3& pos, const Vec3& vel = Vec3::Zero(),
                           const Vec3& angVel = Vec3::Zero());
+
+    /// Appends an owned superquadric of the given density and orientation (body to world);
+    /// returns its index. Its radius is the shape's bounding radius (for the broad phase).
+    std::size_t addSuperquadric(ParticleId pid, int materialType, const Superquadric& s,
+                                double density, const Vec3& pos, const Quat& orientation,
+                                const Vec3& vel = Vec3::Zero(), const Vec3& angVel = Vec3::Zero());
 
     /// Makes the store hold n owned particles with every array sized (contents to be filled in,
     /// as a restart does).
@@ -55,6 +79,13 @@ struct ParticleStore {
 
     ParticleId nextId() const { return nextId_; }
     void setNextId(ParticleId n) { nextId_ = n; }
+
+    /// Calls f on every per-particle array (the one list of them: re-ordering, removal and
+    /// resizing go through it, so a new array cannot be forgotten).
+    template <class F> void forEachArray(F&& f) {
+        f(id), f(type), f(shape), f(radius), f(mass), f(invMass), f(invInertia);
+        f(x), f(v), f(omega), f(q), f(force), f(torque);
+    }
 
   private:
     std::size_t nOwned_ = 0;

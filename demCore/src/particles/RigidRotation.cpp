@@ -32,12 +32,21 @@ void freeRotation(Quat& q, Vec3& Lb, const Vec3& I, double dt) {
     q.normalize();
 }
 
-void rotateRigidBody(Quat& q, Vec3& omega, const Vec3& I, const Vec3& torque, double dt) {
-    const Vec3 L = angularMomentum(q, omega, I) + 0.5 * dt * torque;
-    Vec3 Lb = q.conjugate() * L;
+void kickAngularMomentum(const Quat& q, Vec3& omega, const Vec3& I, const Vec3& torque, double h) {
+    const Vec3 L = angularMomentum(q, omega, I) + h * torque;
+    omega = q * Vec3((q.conjugate() * L).cwiseQuotient(I));
+}
+
+void freeRotationOmega(Quat& q, Vec3& omega, const Vec3& I, double dt) {
+    Vec3 Lb = I.cwiseProduct(q.conjugate() * omega);
     freeRotation(q, Lb, I, dt);
-    const Vec3 Lw = q * Lb + 0.5 * dt * torque;
-    omega = q * Vec3((q.conjugate() * Lw).cwiseQuotient(I));
+    omega = q * Vec3(Lb.cwiseQuotient(I));
+}
+
+void rotateRigidBody(Quat& q, Vec3& omega, const Vec3& I, const Vec3& torque, double dt) {
+    kickAngularMomentum(q, omega, I, torque, 0.5 * dt);
+    freeRotationOmega(q, omega, I, dt);
+    kickAngularMomentum(q, omega, I, torque, 0.5 * dt);
 }
 
 } // namespace dem

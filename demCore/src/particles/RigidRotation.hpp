@@ -19,6 +19,12 @@ namespace dem {
 /// principal moments I (body axes) through torque-free motion over dt.
 void freeRotation(Quat& q, Vec3& Lb, const Vec3& I, double dt);
 
+/// Half a kick: the world angular momentum gains h * torque; omega follows at orientation q.
+void kickAngularMomentum(const Quat& q, Vec3& omega, const Vec3& I, const Vec3& torque, double h);
+
+/// The free rotation over dt of a body given by its world angular velocity (kept consistent).
+void freeRotationOmega(Quat& q, Vec3& omega, const Vec3& I, double dt);
+
 /// One velocity-Verlet rotation step under a torque held constant over it (world frame): half
 /// kick of the world angular momentum, free rotation, half kick. Updates q and omega (world).
 void rotateRigidBody(Quat& q, Vec3& omega, const Vec3& I, const Vec3& torque, double dt);

@@ -39,6 +39,40 @@ Vec3 Superquadric::surfacePoint(double eta, double omega) const {
             halfAxes.y() * ce * spow(std::sin(omega), e2), halfAxes.z() * spow(std::sin(eta), e1)};
 }
 
+namespace {
+
+/// Maximiser of A X + B Y (A, B >= 0) over X, Y >= 0 with X^n + Y^n = 1: X = A^(1/(n-1)) / S,
+/// Y = B^(1/(n-1)) / S, S = (A^(n/(n-1)) + B^(n/(n-1)))^(1/n) (Lagrange); returns X, Y and the
+/// maximum, which is the dual norm (A^q + B^q)^(1/q), q = n/(n-1).
+struct Best2 {
+    double x, y, value;
+};
+Best2 bestOnUnitCurve(double A, double B, double n) {
+    if (A <= 0.0 && B <= 0.0) return {1.0, 0.0, 0.0};
+    // scale out the larger so that the powers neither overflow nor underflow
+    const double top = std::max(A, B);
+    const double e = 1.0 / (n - 1.0);
+    const double u = std::pow(A / top, e), v = std::pow(B / top, e);
+    const double S = std::pow(std::pow(u, n) + std::pow(v, n), 1.0 / n);
+    const double X = u / S, Y = v / S;
+    return {X, Y, A * X + B * Y};
+}
+
+} // namespace
+
+Vec3 Superquadric::support(const Vec3& d) const {
+    // In scaled coordinates X = |x/a| ... the constraint is (X^n2 + Y^n2)^(n1/n2) + Z^n1 = 1:
+    // within the xy plane the best direction solves the n2 problem; the split between the
+    // plane (radius rho) and z solves the n1 problem with the plane's best value as weight.
+    const double A = std::abs(d.x()) * halfAxes.x(), B = std::abs(d.y()) * halfAxes.y();
+    const double C = std::abs(d.z()) * halfAxes.z();
+    const Best2 plane = bestOnUnitCurve(A, B, n2);
+    const Best2 split = bestOnUnitCurve(plane.value, C, n1);
+    const double X = split.x * plane.x, Y = split.x * plane.y, Z = split.y;
+    return {std::copysign(X * halfAxes.x(), d.x()), std::copysign(Y * halfAxes.y(), d.y()),
+            std::copysign(Z * halfAxes.z(), d.z())};
+}
+
 double betaFunction(double x, double y) {
     return std::exp(std::lgamma(x) + std::lgamma(y) - std::lgamma(x + y));
 }

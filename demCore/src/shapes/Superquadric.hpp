@@ -35,6 +35,10 @@ struct Superquadric {
 
     /// The surface point at latitude eta in [-pi/2, pi/2] and longitude omega in (-pi, pi].
     Vec3 surfacePoint(double eta, double omega) const;
+
+    /// The support point: the surface point farthest along direction d (body frame, any
+    /// length), where the outward normal is parallel to d. Closed form for both exponents.
+    Vec3 support(const Vec3& d) const;
 };
 
 /// What a shape weighs and how it turns, per unit density, in its body frame.

@@ -2,6 +2,7 @@
 
 #include "core/Error.hpp"
 #include "core/Rotation.hpp"
+#include "particles/RigidRotation.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -88,9 +89,15 @@ void Simulation::step() {
 #pragma omp parallel for schedule(static) num_threads(nThreads_)
     for (std::size_t i = 0; i < n; ++i) {
         p.v[i] += h * p.invMass[i] * p.force[i];
-        p.omega[i] += h * p.invInertia[i] * p.torque[i];
         p.x[i] += dt * p.v[i];
-        p.q[i] = rotatedBy(p.q[i], p.omega[i], dt);
+        if (p.isSphere(i)) {
+            p.omega[i] += h * p.invInertia[i] * p.torque[i];
+            p.q[i] = rotatedBy(p.q[i], p.omega[i], dt);
+        } else { // asymmetric body: omega changes between kicks too (Euler's equations)
+            const Vec3 I = p.principalInertia(i);
+            kickAngularMomentum(p.q[i], p.omega[i], I, p.torque[i], h);
+            freeRotationOmega(p.q[i], p.omega[i], I, dt);
+        }
     }
 
     time_ += dt;
@@ -103,7 +110,10 @@ void Simulation::step() {
 #pragma omp parallel for schedule(static) num_threads(nThreads_)
     for (std::size_t i = 0; i < n; ++i) {
         p.v[i] += h * p.invMass[i] * p.force[i];
-        p.omega[i] += h * p.invInertia[i] * p.torque[i];
+        if (p.isSphere(i))
+            p.omega[i] += h * p.invInertia[i] * p.torque[i];
+        else
+            kickAngularMomentum(p.q[i], p.omega[i], p.principalInertia(i), p.torque[i], h);
     }
 
     if (trackEnergy) bookEnergy();
@@ -293,8 +303,8 @@ void Simulation::wallContacts() {
                     ContactGeometry g;
                     g.normal = t.normal;
                     g.overlap = t.overlap;
-                    const Vec3 armI = -(p.radius[i] - 0.5 * t.overlap) * t.normal;
-                    const Vec3 point = p.x[i] + armI;
+                    const Vec3& point = t.point;
+                    const Vec3 armI = point - p.x[i];
                     g.vRel = p.v[i] + p.omega[i].cross(armI) - wall.surfaceVelocity(point);
                     g.omegaRel = p.omega[i] - wall.motion().angularVelocity();
                     g.effRadius = t.effRadius;
@@ -376,7 +386,12 @@ EnergyBudget Simulation::energy() const {
     const ParticleStore& p = particles;
     for (std::size_t i = 0; i < p.nOwned(); ++i) {
         b.translational += 0.5 * p.mass[i] * p.v[i].squaredNorm();
-        b.rotational += 0.5 / p.invInertia[i] * p.omega[i].squaredNorm();
+        if (p.isSphere(i)) {
+            b.rotational += 0.5 / p.invInertia[i] * p.omega[i].squaredNorm();
+        } else {
+            const Vec3 wb = p.q[i].conjugate() * p.omega[i];
+            b.rotational += 0.5 * wb.dot(p.principalInertia(i).cwiseProduct(wb));
+        }
         b.potential -= p.mass[i] * gravity.dot(p.x[i]);
     }
     return b;

@@ -19,7 +19,22 @@ struct WallTouch {
     Vec3 normal;              ///< unit, from the wall into the particle
     double overlap = 0.0;     ///< negative: a gap (only reported when a margin is asked for)
     double effRadius = 0.0;   ///< curvature-corrected radius for Hertz (r for flat faces)
+    Vec3 point;               ///< contact point, the middle of the overlap (world)
 };
+
+/// The point of particle i farthest along -n (the deepest into a wall whose normal n points
+/// into the particle): x - r n for a sphere, the support point of a superquadric.
+inline Vec3 deepestPoint(const ParticleStore& p, std::size_t i, const Vec3& n) {
+    if (p.isSphere(i)) return p.x[i] - p.radius[i] * n;
+    const Superquadric& s = p.shapes[static_cast<std::size_t>(p.shape[i])].geometry;
+    return p.x[i] + p.q[i] * s.support(p.q[i].conjugate() * Vec3(-n));
+}
+
+/// The radius a flat wall contact reports as R*: the sphere's, or the volume-equivalent one.
+inline double contactRadius(const ParticleStore& p, std::size_t i) {
+    if (p.isSphere(i)) return p.radius[i];
+    return 0.5 * p.shapes[static_cast<std::size_t>(p.shape[i])].properties.equivalentDiameter;
+}
 
 class Wall {
   public:
@@ -45,6 +60,8 @@ class Wall {
     /// Writes the touches of particle i into out[0..n) and returns n (<= kMaxTouches): every
     /// element whose gap to the particle's surface is below `margin` (overlap > -margin), so
     /// margin 0 gives the contacts and margin = skin the candidates of a neighbour-list period.
+    /// With margin > 0, non-spherical particles are judged by their bounding sphere: they may
+    /// turn a corner towards the wall before the next search without their centre moving.
     /// A pure query, safe to call from several threads at once.
     virtual int touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out,
                           double margin = 0.0) const = 0;

@@ -22,13 +22,31 @@ bool PlaneWall::shapeMoves() const {
     return motion_.axis.cross(n0_).norm() > 1e-12;
 }
 
+namespace {
+
+/// The touch of particle i with a flat face through point o with normal n (into the particle),
+/// if its gap is below margin. Centres behind the face by more than their radius are not
+/// touching (they passed through it, or are on the other side of a box).
+bool flatTouch(const ParticleStore& p, std::size_t i, const Vec3& o, const Vec3& n,
+               std::int32_t element, double margin, WallTouch& out) {
+    const double dc = (p.x[i] - o).dot(n);
+    if (dc > p.radius[i] + margin || dc < -p.radius[i] - margin) return false;
+    // a candidate search (margin > 0) looks at the bounding sphere: the body may turn a corner
+    // towards the face before the next search without its centre moving
+    const bool bySphere = margin > 0.0 && !p.isSphere(i);
+    const Vec3 deep = bySphere ? Vec3(p.x[i] - p.radius[i] * n) : deepestPoint(p, i, n);
+    const double overlap = -(deep - o).dot(n);
+    if (!(overlap > -margin)) return false;
+    out = {static_cast<std::uint32_t>(i), element, n, overlap, contactRadius(p, i),
+           deep + 0.5 * overlap * n};
+    return true;
+}
+
+} // namespace
+
 int PlaneWall::touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out,
                          double margin) const {
-    const double d = (p.x[i] - p_).dot(n_);
-    const double overlap = p.radius[i] - d;
-    if (!(overlap > -margin && d > -p.radius[i] - margin)) return 0; // behind by more than r
-    out[0] = {static_cast<std::uint32_t>(i), 0, n_, overlap, p.radius[i]};
-    return 1;
+    return flatTouch(p, i, p_, n_, 0, margin, out[0]) ? 1 : 0;
 }
 
 BoxWall::BoxWall(std::string name, int material, Vec3 lo, Vec3 hi)
@@ -38,22 +56,14 @@ BoxWall::BoxWall(std::string name, int material, Vec3 lo, Vec3 hi)
 }
 
 int BoxWall::touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out, double margin) const {
-    // at most one face per axis: a particle smaller than the box touches three faces at a corner
-    const double r = p.radius[i] + margin;
+    // at most one face per axis, the nearer: a particle smaller than the box touches three
+    // faces at a corner
     int n = 0;
     for (int a = 0; a < 3; ++a) {
-        const double dLo = p.x[i][a] - lo_[a];
-        const double dHi = hi_[a] - p.x[i][a];
+        const bool low = p.x[i][a] - lo_[a] <= hi_[a] - p.x[i][a];
         Vec3 normal = Vec3::Zero();
-        if (dLo < r && dLo <= dHi) {
-            normal[a] = 1.0;
-            out[n++] = {static_cast<std::uint32_t>(i), 2 * a, normal, p.radius[i] - dLo,
-                        p.radius[i]};
-        } else if (dHi < r) {
-            normal[a] = -1.0;
-            out[n++] = {static_cast<std::uint32_t>(i), 2 * a + 1, normal, p.radius[i] - dHi,
-                        p.radius[i]};
-        }
+        normal[a] = low ? 1.0 : -1.0;
+        if (flatTouch(p, i, low ? lo_ : hi_, normal, 2 * a + (low ? 0 : 1), margin, out[n])) ++n;
     }
     return n;
 }
@@ -74,15 +84,30 @@ int CylinderWall::touchesOf(const ParticleStore& p, std::size_t i, WallTouch* ou
     const double d = radial.norm();
     int n = 0;
     if (d + r > radius_ - margin && d > 0.0) {
-        // concave shell: the effective radius of curvature is 1 / (1/r - 1/R)
-        const double effR = r < radius_ ? r * radius_ / (radius_ - r) : r;
-        out[n++] = {static_cast<std::uint32_t>(i), 0, Vec3(-radial / d), d + r - radius_, effR};
+        // the point farthest from the axis: for a sphere along its centre's radial direction;
+        // for other shapes the support point, re-aimed twice along its own radial direction
+        Vec3 outward = radial / d;
+        const bool bySphere = margin > 0.0 && !p.isSphere(i); // candidates: bounding sphere
+        Vec3 deep = bySphere ? Vec3(p.x[i] + r * outward) : deepestPoint(p, i, -outward);
+        for (int k = 0; k < 2 && !p.isSphere(i) && !bySphere; ++k) {
+            const Vec3 dr = (deep - base_) - (deep - base_).dot(axis_) * axis_;
+            if (dr.norm() > 0.0) outward = dr / dr.norm();
+            deep = deepestPoint(p, i, -outward);
+        }
+        const Vec3 deepRadial = (deep - base_) - (deep - base_).dot(axis_) * axis_;
+        const double overlap = deepRadial.norm() - radius_;
+        if (overlap > -margin) {
+            // concave shell: the effective radius of curvature is 1 / (1/r - 1/R)
+            const double rc = contactRadius(p, i);
+            const double effR = rc < radius_ ? rc * radius_ / (radius_ - rc) : rc;
+            out[n++] = {static_cast<std::uint32_t>(i), 0, Vec3(-outward), overlap, effR,
+                        deep - 0.5 * overlap * outward};
+        }
     }
     if (capped_) {
-        if (s < r + margin && s <= length_ - s)
-            out[n++] = {static_cast<std::uint32_t>(i), 1, axis_, r - s, r};
-        else if (length_ - s < r + margin)
-            out[n++] = {static_cast<std::uint32_t>(i), 2, Vec3(-axis_), r - (length_ - s), r};
+        const bool low = s <= length_ - s;
+        const Vec3 o = low ? base_ : Vec3(base_ + length_ * axis_);
+        if (flatTouch(p, i, o, low ? axis_ : Vec3(-axis_), low ? 1 : 2, margin, out[n])) ++n;
     }
     return n;
 }

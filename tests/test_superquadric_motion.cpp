@@ -1,0 +1,96 @@
+// ctest-label: unit
+// Superquadric particles in the time step: free tumbling keeps energy and angular momentum, a
+// blocky grain comes to rest flat on a floor at the overlap its weight gives, and an elastic,
+// frictionless grain bouncing on a floor keeps its energy while trading it between translation
+// and rotation. Walls find superquadric contacts through the shape's support point. (The bounce
+// test caught wall candidates chosen by the true shape: a turning grain then reached the floor
+// with a corner between two candidate searches, unseen; candidates now use the bounding sphere.)
+#include "TestSupport.hpp"
+
+#include "particles/RigidRotation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace dem;
+
+namespace {
+
+const Superquadric kGrain = Superquadric::uniform(0.003, 0.002, 0.0012, 6.0);
+
+std::unique_ptr<Simulation> grainOverFloor(double e, double mu, const Quat& q, const Vec3& x0) {
+    auto s = demtest::makeSim(2500.0);
+    demtest::setLinearLaw(*s, 2e4, e, mu);
+    s->walls.push_back(
+        std::make_unique<PlaneWall>("floor", 1, Motion{}, Vec3::Zero(), Vec3::UnitZ()));
+    s->particles.addSuperquadric(0, 0, kGrain, 2500.0, x0, q);
+    s->dt = s->minCollisionTime(1.0) / 50;
+    s->skin = 0.0005;
+    return s;
+}
+
+} // namespace
+
+TEST(SuperquadricMotion, FreeTumblingKeepsEnergyAndAngularMomentum) {
+    auto s = demtest::makeSim(2500.0);
+    demtest::setLinearLaw(*s, 2e4, 0.5, 0.5);
+    s->particles.addSuperquadric(0, 0, kGrain, 2500.0, Vec3::Zero(),
+                                 Quat(0.9, 0.1, -0.3, 0.2).normalized(), Vec3(0.1, 0, 0),
+                                 Vec3(150, -220, 90));
+    s->dt = 1e-3 / s->particles.omega[0].norm();
+    s->initialise();
+    const ParticleStore& p = s->particles;
+    const Vec3 L0 = angularMomentum(p.q[0], p.omega[0], p.principalInertia(0));
+    const double E0 = s->energy().total();
+    for (int k = 0; k < 100000; ++k)
+        s->step();
+    const Vec3 L = angularMomentum(p.q[0], p.omega[0], p.principalInertia(0));
+    EXPECT_LT((L - L0).norm() / L0.norm(), 1e-10);
+    EXPECT_LT(std::abs(s->energy().total() - E0) / E0, 1e-6);
+    EXPECT_NEAR(p.x[0].x(), 0.1 * s->time(), 1e-12);
+}
+
+TEST(SuperquadricMotion, BlockyGrainSettlesFlatOnTheFloor) {
+    // dropped slightly tilted from just above the floor, damped and frictional: it rocks onto
+    // its largest face and rests where the spring carries its weight, overlap m g / kn
+    const Quat tilt(Eigen::AngleAxisd(0.15, Vec3(1, 1, 0).normalized()));
+    auto s = grainOverFloor(0.3, 0.5, tilt, Vec3(0, 0, 0.0025));
+    s->gravity = Vec3(0, 0, -9.81);
+    s->initialise();
+    for (int k = 0; k < 200000 && s->time() < 0.6; ++k)
+        s->step();
+    const ParticleStore& p = s->particles;
+    const double overlap = p.mass[0] * 9.81 / 2e4;
+    EXPECT_NEAR(p.x[0].z(), kGrain.halfAxes.z() - overlap, 2e-3 * overlap)
+        << "rest height of the centre";
+    // flat: the body z axis points up
+    EXPECT_GT((p.q[0] * Vec3::UnitZ()).z(), 1.0 - 1e-6);
+    EXPECT_LT(p.v[0].norm(), 1e-4);
+    EXPECT_LT(p.omega[0].norm(), 1e-2);
+    EXPECT_EQ(s->contactStats().wallContacts, 1u);
+}
+
+TEST(SuperquadricMotion, ElasticFrictionlessBouncesKeepTheEnergy) {
+    // tilted, so each impact off the centre of mass spins it: energy moves between
+    // translation and rotation, and the sum stays
+    const Quat tilt(Eigen::AngleAxisd(0.7, Vec3(0.3, 1, 0.2).normalized()));
+    auto s = grainOverFloor(1.0, 0.0, tilt, Vec3(0, 0, 0.006));
+    s->gravity = Vec3(0, 0, -9.81);
+    s->dt = s->minCollisionTime(1.0) / 100;
+    s->initialise();
+    const double E0 = s->energy().total();
+    double maxRot = 0.0;
+    int bounces = 0;
+    bool touching = false;
+    while (s->time() < 0.3) {
+        s->step();
+        const bool now = s->contactStats().wallContacts > 0;
+        bounces += now && !touching;
+        touching = now;
+        maxRot = std::max(maxRot, s->energy().rotational);
+    }
+    EXPECT_GE(bounces, 5);
+    EXPECT_GT(maxRot, 1e-3 * E0) << "off-centre impacts must spin it";
+    EXPECT_LT(std::abs(s->energy().total() - E0) / E0, 1e-3); // measured 2e-4 at t_c / 100
+}
