@@ -777,3 +777,36 @@ TEST(Outputs, KilledRunLeavesNoPartialFiles) {
     EXPECT_EQ(steps, expected) << "restarted from step " << restartStep;
     if (!::testing::Test::HasFailure()) fs::remove_all(dir);
 }
+
+TEST(Outputs, SnapshotsCarryTheShapeOfEveryParticle) {
+    // a turned superquadric and a sphere: halfAxes and exponents as made, and the shape tensor
+    // R diag(a, b, c) R^T has the body axes as eigenvectors with the half axes as eigenvalues
+    const fs::path dir = demtest::freshDir("snapshot_shape");
+    dem::ParticleStore p;
+    const dem::Superquadric g = dem::Superquadric::uniform(0.003, 0.002, 0.001, 6.0);
+    const dem::Quat q(Eigen::AngleAxisd(0.8, dem::Vec3(1, 2, -1).normalized()));
+    p.addSuperquadric(7, 0, g, 2500.0, dem::Vec3(0.1, 0.2, 0.3), q);
+    p.addSphere(8, 0, 0.0025, 2500.0, dem::Vec3::Zero());
+    dem::SnapshotWriter w(dir);
+    w.start(false, 0.0);
+    w.write(p, 0.0, 0);
+    const fs::path file = dir / w.snapshots().at(0).file;
+    H5Id f{H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
+    ASSERT_GE(f, 0);
+    auto read = [&](const char* name, std::size_t count) {
+        std::vector<double> v(count);
+        H5Id ds{H5Dopen2(f, name, H5P_DEFAULT), H5Dclose};
+        EXPECT_GE(H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), 0);
+        return v;
+    };
+    const auto axes = read("halfAxes", 6), expo = read("exponents", 4), t = read("shapeTensor", 18);
+    EXPECT_EQ(axes, (std::vector<double>{0.003, 0.002, 0.001, 0.0025, 0.0025, 0.0025}));
+    EXPECT_EQ(expo, (std::vector<double>{6, 6, 2, 2}));
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> T(t.data());
+    for (int k = 0; k < 3; ++k) {
+        const dem::Vec3 e = q * dem::Vec3::Unit(k);
+        EXPECT_NEAR((T * e - g.halfAxes[k] * e).norm(), 0.0, 1e-15);
+    }
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> S(t.data() + 9);
+    EXPECT_NEAR((S - 0.0025 * Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-18);
+}

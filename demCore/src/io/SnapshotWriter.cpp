@@ -16,9 +16,10 @@ namespace fs = std::filesystem;
 
 const std::vector<std::pair<std::string, int>>& snapshotFields() {
     static const std::vector<std::pair<std::string, int>> f = {
-        {"position", 3},    {"velocity", 3}, {"angularVelocity", 3},
-        {"orientation", 4}, {"force", 3},    {"radius", 1},
-        {"id", 1},          {"type", 1}};
+        {"position", 3},    {"velocity", 3},  {"angularVelocity", 3},
+        {"orientation", 4}, {"force", 3},     {"radius", 1},
+        {"id", 1},          {"type", 1},      {"halfAxes", 3},
+        {"exponents", 2},   {"shapeTensor", 9}};
     return f;
 }
 
@@ -137,6 +138,30 @@ void SnapshotWriter::write(const ParticleStore& p, double time, std::uint64_t st
     }
     writeDataset(f, "orientation", H5T_NATIVE_DOUBLE, buf4.data(), n, 4);
     writeDataset(f, "radius", H5T_NATIVE_DOUBLE, p.radius.data(), n, 1);
+    // Shape: half axes and exponents (a sphere is r, r, r with 2, 2), and R diag(a, b, c) R^T,
+    // which ParaView's Tensor Glyph filter turns into an oriented, scaled glyph (docs/models/
+    // superquadric.md)
+    if (n > (std::size_t{1} << 40)) throw RunError("snapshot: particle count out of range");
+    std::vector<double> axes(3 * n), expo(2 * n), tensor(9 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+        Vec3 h = Vec3::Constant(p.radius[i]);
+        double n1 = 2.0, n2 = 2.0;
+        if (!p.isSphere(i)) {
+            const Superquadric& g = p.shapes[static_cast<std::size_t>(p.shape[i])].geometry;
+            h = g.halfAxes, n1 = g.n1, n2 = g.n2;
+        }
+        const Eigen::Matrix3d R = p.q[i].toRotationMatrix();
+        const Eigen::Matrix3d T = R * h.asDiagonal() * R.transpose();
+        for (int k = 0; k < 3; ++k)
+            axes[3 * i + k] = h[k];
+        expo[2 * i] = n1, expo[2 * i + 1] = n2;
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c)
+                tensor[9 * i + 3 * r + c] = T(r, c);
+    }
+    writeDataset(f, "halfAxes", H5T_NATIVE_DOUBLE, axes.data(), n, 3);
+    writeDataset(f, "exponents", H5T_NATIVE_DOUBLE, expo.data(), n, 2);
+    writeDataset(f, "shapeTensor", H5T_NATIVE_DOUBLE, tensor.data(), n, 9);
     writeDataset(f, "id", H5T_NATIVE_INT64, p.id.data(), n, 1);
     writeDataset(f, "type", H5T_NATIVE_INT, p.type.data(), n, 1);
     // vertex connectivity 0..n-1 for the XDMF Polyvertex topology (see writeIndex)
@@ -184,7 +209,10 @@ void SnapshotWriter::writeIndex() const {
           << "\n    </Geometry>\n";
         for (const auto& [field, comps] : snapshotFields()) {
             if (field == "position") continue;
-            const char* at = comps == 1 ? "Scalar" : comps == 3 ? "Vector" : "Matrix";
+            const char* at = comps == 1   ? "Scalar"
+                             : comps == 3 ? "Vector"
+                             : comps == 9 ? "Tensor"
+                                          : "Matrix";
             const char* nt = field == "id" || field == "type" ? "Int" : "Float";
             const int prec = field == "type" ? 4 : 8;
             x << "    <Attribute Name=\"" << field << "\" AttributeType=\"" << at
