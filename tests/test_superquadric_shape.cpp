@@ -11,6 +11,13 @@
 
 using namespace dem;
 
+namespace dem {
+// readable test parameters in gtest's output
+void PrintTo(const Superquadric& s, std::ostream* os) {
+    *os << "superquadric " << s.halfAxes.transpose() << " n " << s.n1 << ", " << s.n2;
+}
+} // namespace dem
+
 TEST(BetaFunction, KnownValues) {
     EXPECT_NEAR(betaFunction(0.5, 0.5), kPi, 1e-13);
     EXPECT_NEAR(betaFunction(1.0, 1.0), 1.0, 1e-14);
@@ -100,13 +107,20 @@ TEST_P(BlockyShape, BoundingRadiusHoldsTheWholeSurface) {
     EXPECT_GT(rMax, p.boundingRadius * (1.0 - 1e-3)); // the random search gets close to it
 }
 
-INSTANTIATE_TEST_SUITE_P(Shapes, BlockyShape,
-                         ::testing::Values(Superquadric::uniform(0.004, 0.003, 0.002, 4.0),
-                                           Superquadric::uniform(0.003, 0.003, 0.0045, 8.0),
-                                           Superquadric::uniform(0.002, 0.002, 0.002, 10.0),
-                                           Superquadric{Vec3(0.002, 0.002, 0.004), 10.0,
-                                                        2.0}, // a rounded cylinder
-                                           Superquadric{Vec3(0.003, 0.0015, 0.002), 3.0, 6.0}));
+INSTANTIATE_TEST_SUITE_P(
+    Shapes, BlockyShape,
+    ::testing::Values(Superquadric::uniform(0.004, 0.003, 0.002, 4.0),
+                      Superquadric::uniform(0.003, 0.003, 0.0045, 8.0),
+                      Superquadric::uniform(0.002, 0.002, 0.002, 10.0),
+                      Superquadric{Vec3(0.002, 0.002, 0.004), 10.0, 2.0}, // a rounded cylinder
+                      Superquadric{Vec3(0.003, 0.0015, 0.002), 3.0, 6.0}),
+    [](const ::testing::TestParamInfo<Superquadric>& info) {
+        const Superquadric& q = info.param;
+        auto mm = [](double v) { return std::to_string(static_cast<int>(std::lround(v * 1e4))); };
+        return "n" + std::to_string(static_cast<int>(q.n1)) + "_" +
+               std::to_string(static_cast<int>(q.n2)) + "_axes" + mm(q.halfAxes.x()) + "x" +
+               mm(q.halfAxes.y()) + "x" + mm(q.halfAxes.z());
+    });
 
 TEST(SuperquadricShape, BlockierShapesFillMoreOfTheirBox) {
     double last = 0.0;
