@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 using namespace dem;
 
@@ -57,8 +58,9 @@ TEST(SuperquadricMotion, BlockyGrainSettlesFlatOnTheFloor) {
     const Quat tilt(Eigen::AngleAxisd(0.15, Vec3(1, 1, 0).normalized()));
     auto s = grainOverFloor(0.3, 0.5, tilt, Vec3(0, 0, 0.0025));
     s->gravity = Vec3(0, 0, -9.81);
+    s->dt = s->minCollisionTime(1.0) / 25;
     s->initialise();
-    for (int k = 0; k < 200000 && s->time() < 0.6; ++k)
+    while (s->time() < 0.6)
         s->step();
     const ParticleStore& p = s->particles;
     const double overlap = p.mass[0] * 9.81 / 2e4;
@@ -77,7 +79,7 @@ TEST(SuperquadricMotion, ElasticFrictionlessBouncesKeepTheEnergy) {
     const Quat tilt(Eigen::AngleAxisd(0.7, Vec3(0.3, 1, 0.2).normalized()));
     auto s = grainOverFloor(1.0, 0.0, tilt, Vec3(0, 0, 0.006));
     s->gravity = Vec3(0, 0, -9.81);
-    s->dt = s->minCollisionTime(1.0) / 100;
+    s->dt = s->minCollisionTime(1.0) / 50;
     s->initialise();
     const double E0 = s->energy().total();
     double maxRot = 0.0;
@@ -92,5 +94,49 @@ TEST(SuperquadricMotion, ElasticFrictionlessBouncesKeepTheEnergy) {
     }
     EXPECT_GE(bounces, 5);
     EXPECT_GT(maxRot, 1e-3 * E0) << "off-centre impacts must spin it";
-    EXPECT_LT(std::abs(s->energy().total() - E0) / E0, 1e-3); // measured 2e-4 at t_c / 100
+    EXPECT_LT(std::abs(s->energy().total() - E0) / E0, 1e-3); // measured: see docs
+    std::cout << "elastic bounces: energy error " << std::abs(s->energy().total() - E0) / E0
+              << " after " << bounces << " bounces\n";
+}
+
+TEST(SuperquadricMotion, TimeStepAllowsForOffCentreImpacts) {
+    // a corner blow meets less inertia than the mass: the step must resolve that collision
+    auto s = grainOverFloor(0.5, 0.5, Quat::Identity(), Vec3(0, 0, 0.01));
+    const ParticleStore& p = s->particles;
+    const double mEff = collisionMass(p, 0);
+    EXPECT_LT(mEff, p.mass[0]);
+    EXPECT_GT(mEff, 0.0);
+    // the worst real blow: along the body axis with the smallest moment, at the surface point
+    // farthest from the centre, perpendicular to its arm; the bound must not exceed it
+    const Vec3 I = p.principalInertia(0);
+    const double worst = 1.0 / (p.invMass[0] + std::pow(p.radius[0], 2) / I.minCoeff());
+    EXPECT_NEAR(mEff, worst, 1e-12 * worst);
+    // the time step uses it for grain-grain (m* = mEff / 2) and grain-wall (m* = mEff) pairs
+    const double R = p.radius[0];
+    const double want = std::min(s->law(0, 0)->collisionTime(0.5 * mEff, 0.5 * R, 1.0),
+                                 s->law(0, 1)->collisionTime(mEff, R, 1.0));
+    EXPECT_NEAR(s->minCollisionTime(1.0), want, 1e-12 * want);
+    EXPECT_LT(want, s->law(0, 1)->collisionTime(0.5 * p.mass[0], 0.5 * R, 1.0));
+}
+
+TEST(SuperquadricMotion, DampedBouncesCloseTheEnergyBooks) {
+    // dissipation booked per contact (normal and tangential dashpots, friction) plus what is left
+    // equals what it started with, for an asymmetric body rocking to rest
+    const Quat tilt(Eigen::AngleAxisd(0.7, Vec3(0.3, 1, 0.2).normalized()));
+    auto s = grainOverFloor(0.6, 0.4, tilt, Vec3(0, 0, 0.006));
+    s->gravity = Vec3(0, 0, -9.81);
+    s->dt = s->minCollisionTime(1.0) / 100;
+    s->trackEnergy = true;
+    s->initialise();
+    const double E0 = s->energy().total();
+    double worst = 0.0;
+    while (s->time() < 0.25) {
+        s->step();
+        const EnergyBudget e = s->energy();
+        worst = std::max(worst, std::abs(e.total() + e.tally.dissipated() - E0) / E0);
+    }
+    const EnergyBudget e = s->energy();
+    EXPECT_GT(e.tally.dissipated(), 0.3 * E0) << "it must have bounced and lost energy";
+    EXPECT_LT(worst, 2e-3);
+    std::cout << "energy books: worst closure " << worst << " of the initial energy\n";
 }

@@ -32,6 +32,16 @@ int Simulation::materialIndex(const std::string& name) const {
     return -1;
 }
 
+double collisionMass(const ParticleStore& p, std::size_t i) {
+    // A blow at surface point r (from the centre) along n meets the inertia
+    // 1 / (1/m + |r x n|^2 / I): a sphere's centre line gives m; a non-spherical body hit off its
+    // centre line yields more. Bounded below with |r x n| <= bounding radius, I >= the smallest
+    // principal moment.
+    if (p.isSphere(i)) return p.mass[i];
+    const double R = p.radius[i];
+    return 1.0 / (p.invMass[i] + R * R / p.principalInertia(i).minCoeff());
+}
+
 double Simulation::minCollisionTime(double impactSpeed) const {
     // For each material present among the particles, the lightest and smallest member sets the
     // shortest collision: pair it with every other type's lightest, and with every wall.
@@ -40,7 +50,7 @@ double Simulation::minCollisionTime(double impactSpeed) const {
     std::vector<double> minRadius(nm, std::numeric_limits<double>::infinity());
     for (std::size_t i = 0; i < particles.size(); ++i) {
         const int t = particles.type[i];
-        minMass[t] = std::min(minMass[t], particles.mass[i]);
+        minMass[t] = std::min(minMass[t], collisionMass(particles, i));
         minRadius[t] = std::min(minRadius[t], particles.radius[i]);
     }
     double tc = std::numeric_limits<double>::infinity();

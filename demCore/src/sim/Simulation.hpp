@@ -44,6 +44,10 @@ struct EnergyBudget {
     double total() const { return translational + rotational + potential + elastic; }
 };
 
+/// The smallest effective mass particle i can present in a collision: its mass for a sphere;
+/// for other shapes the least inertia a blow off the centre line meets (the time step uses it).
+double collisionMass(const ParticleStore& p, std::size_t i);
+
 class Simulation {
   public:
     // ---- set-up -------------------------------------------------------------------------
