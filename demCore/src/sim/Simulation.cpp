@@ -73,6 +73,13 @@ double Simulation::minCollisionTime(double impactSpeed) const {
 }
 
 void Simulation::initialise() {
+    // Until the superquadric pair contact exists (issue 4) the pair loop would treat a
+    // superquadric as a sphere of its bounding radius: refuse rather than compute that.
+    const std::size_t shaped = static_cast<std::size_t>(std::count_if(
+        particles.shape.begin(), particles.shape.end(), [](int k) { return k >= 0; }));
+    if (shaped > 0 && particles.size() > 1)
+        throw RunError("superquadric particles can only be simulated alone (with walls) for now: "
+                       "contacts between a superquadric and another particle are not implemented");
     chooseThreads();
     for (auto& w : walls)
         w->setTime(time_);
