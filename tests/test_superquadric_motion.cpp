@@ -21,15 +21,23 @@ namespace {
 
 const Superquadric kGrain = Superquadric::uniform(0.003, 0.002, 0.0012, 6.0);
 
-std::unique_ptr<Simulation> grainOverFloor(double e, double mu, const Quat& q, const Vec3& x0) {
+/// the grain above a floor, under gravity when asked, with dt = t_c / stepsPerCollision
+std::unique_ptr<Simulation> grainOverFloor(double e, double mu, const Quat& q, const Vec3& x0,
+                                           double stepsPerCollision = 50, bool gravity = false) {
     auto s = demtest::makeSim(2500.0);
     demtest::setLinearLaw(*s, 2e4, e, mu);
     s->walls.push_back(
         std::make_unique<PlaneWall>("floor", 1, Motion{}, Vec3::Zero(), Vec3::UnitZ()));
     s->particles.addSuperquadric(0, 0, kGrain, 2500.0, x0, q);
-    s->dt = s->minCollisionTime(1.0) / 50;
+    if (gravity) s->gravity = Vec3(0, 0, -9.81);
+    s->dt = s->minCollisionTime(1.0) / stepsPerCollision;
     s->skin = 0.0005;
     return s;
+}
+
+/// turned by `angle` about `axis`
+Quat tilted(double angle, const Vec3& axis) {
+    return Quat(Eigen::AngleAxisd(angle, axis.normalized()));
 }
 
 } // namespace
@@ -56,10 +64,7 @@ TEST(SuperquadricMotion, FreeTumblingKeepsEnergyAndAngularMomentum) {
 TEST(SuperquadricMotion, BlockyGrainSettlesFlatOnTheFloor) {
     // dropped slightly tilted from just above the floor, damped and frictional: it rocks onto
     // its largest face and rests where the spring carries its weight, overlap m g / kn
-    const Quat tilt(Eigen::AngleAxisd(0.15, Vec3(1, 1, 0).normalized()));
-    auto s = grainOverFloor(0.3, 0.5, tilt, Vec3(0, 0, 0.0025));
-    s->gravity = Vec3(0, 0, -9.81);
-    s->dt = s->minCollisionTime(1.0) / 25;
+    auto s = grainOverFloor(0.3, 0.5, tilted(0.15, Vec3(1, 1, 0)), Vec3(0, 0, 0.0025), 25, true);
     s->initialise();
     while (s->time() < 0.6)
         s->step();
@@ -77,10 +82,7 @@ TEST(SuperquadricMotion, BlockyGrainSettlesFlatOnTheFloor) {
 TEST(SuperquadricMotion, ElasticFrictionlessBouncesKeepTheEnergy) {
     // tilted, so each impact off the centre of mass spins it: energy moves between
     // translation and rotation, and the sum stays
-    const Quat tilt(Eigen::AngleAxisd(0.7, Vec3(0.3, 1, 0.2).normalized()));
-    auto s = grainOverFloor(1.0, 0.0, tilt, Vec3(0, 0, 0.006));
-    s->gravity = Vec3(0, 0, -9.81);
-    s->dt = s->minCollisionTime(1.0) / 50;
+    auto s = grainOverFloor(1.0, 0.0, tilted(0.7, Vec3(0.3, 1, 0.2)), Vec3(0, 0, 0.006), 50, true);
     s->initialise();
     const double E0 = s->energy().total();
     double maxRot = 0.0;
@@ -123,10 +125,7 @@ TEST(SuperquadricMotion, TimeStepAllowsForOffCentreImpacts) {
 TEST(SuperquadricMotion, DampedBouncesCloseTheEnergyBooks) {
     // dissipation booked per contact (normal and tangential dashpots, friction) plus what is left
     // equals what it started with, for an asymmetric body rocking to rest
-    const Quat tilt(Eigen::AngleAxisd(0.7, Vec3(0.3, 1, 0.2).normalized()));
-    auto s = grainOverFloor(0.6, 0.4, tilt, Vec3(0, 0, 0.006));
-    s->gravity = Vec3(0, 0, -9.81);
-    s->dt = s->minCollisionTime(1.0) / 100;
+    auto s = grainOverFloor(0.6, 0.4, tilted(0.7, Vec3(0.3, 1, 0.2)), Vec3(0, 0, 0.006), 100, true);
     s->trackEnergy = true;
     s->initialise();
     const double E0 = s->energy().total();

@@ -15,6 +15,7 @@ void Simulation::setLaw(int a, int b, std::unique_ptr<ContactLaw> law) {
     const int n = static_cast<int>(materials.size());
     if (lawIndex.size() != static_cast<std::size_t>(n * n)) lawIndex.assign(n * n, -1);
     laws.push_back(std::move(law));
+    kernel_ = nullptr; // the pair loop's law table is set up again
     const int k = static_cast<int>(laws.size()) - 1;
     lawIndex[a * n + b] = k;
     lawIndex[b * n + a] = k;
@@ -231,6 +232,15 @@ PairKernel Simulation::pairKernel() const {
     return k ? k : &sweepPairs<ContactLaw>;
 }
 
+void Simulation::cachePairLaws() {
+    const std::size_t nm = materials.size();
+    lawOfTypes_.assign(nm * nm, nullptr);
+    for (std::size_t k = 0; k < nm * nm; ++k)
+        if (lawIndex.size() == lawOfTypes_.size() && lawIndex[k] >= 0)
+            lawOfTypes_[k] = laws[static_cast<std::size_t>(lawIndex[k])].get();
+    kernel_ = pairKernel();
+}
+
 void Simulation::pairContacts() {
     // Threads split the rows of the half list into static blocks; a pair's force goes to both
     // bodies, so every thread but the first adds into its own buffer, summed afterwards in thread
@@ -240,12 +250,7 @@ void Simulation::pairContacts() {
     const int nThreads = nThreads_;
     threadLocal_.resize(static_cast<std::size_t>(nThreads));
     const int nm = static_cast<int>(materials.size());
-    // laws by type pair, as plain pointers for the loop
-    std::vector<const ContactLaw*> lawOfTypes(static_cast<std::size_t>(nm * nm), nullptr);
-    for (int k = 0; k < nm * nm; ++k)
-        if (lawIndex.size() == lawOfTypes.size() && lawIndex[k] >= 0)
-            lawOfTypes[k] = laws[lawIndex[k]].get();
-    const PairKernel kernel = pairKernel();
+    if (!kernel_ || lawOfTypes_.size() != static_cast<std::size_t>(nm * nm)) cachePairLaws();
     const auto& off = nlist_.offsets();
 
 #pragma omp parallel num_threads(nThreads)
@@ -266,14 +271,14 @@ void Simulation::pairContacts() {
                         nlist_.neighbours().data(),
                         nlist_.history().data(),
                         off.empty() ? 0 : off.size() - 1,
-                        lawOfTypes.data(),
+                        lawOfTypes_.data(),
                         nm,
                         dt,
                         trackEnergy,
                         F,
                         T,
                         tl.counter};
-        kernel(sweep);
+        kernel_(sweep);
         // implicit barrier at the end of the kernel's loop: all buffers complete; sum them
         if (nThreads > 1) {
 #pragma omp for schedule(static)

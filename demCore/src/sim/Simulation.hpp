@@ -52,7 +52,8 @@ class Simulation {
   public:
     // ---- set-up -------------------------------------------------------------------------
     std::vector<Material> materials;
-    /// law for each material pair, lawIndex[a * nMaterials + b]
+    /// law for each material pair, lawIndex[a * nMaterials + b]; set them with setLaw (the pair
+    /// loop keeps a table of them that setLaw renews)
     std::vector<std::unique_ptr<ContactLaw>> laws;
     std::vector<int> lawIndex;
     std::vector<std::unique_ptr<Wall>> walls;
@@ -131,6 +132,11 @@ class Simulation {
     void bookEnergy();
     void bookRecords(const std::vector<ContactRecord>& records, EnergyTally& t) const;
     PairKernel pairKernel() const;
+    /// the laws by type pair as plain pointers, and the pair loop for them: set up on the first
+    /// step after the laws change, so the step itself allocates nothing
+    void cachePairLaws();
+    std::vector<const ContactLaw*> lawOfTypes_;
+    PairKernel kernel_ = nullptr;
     void chooseThreads();
     int nThreads_ = 1;
 

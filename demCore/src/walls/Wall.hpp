@@ -23,9 +23,12 @@ struct WallTouch {
 };
 
 /// The point of particle i farthest along -n (the deepest into a wall whose normal n points
-/// into the particle): x - r n for a sphere, the support point of a superquadric.
-inline Vec3 deepestPoint(const ParticleStore& p, std::size_t i, const Vec3& n) {
-    if (p.isSphere(i)) return p.x[i] - p.radius[i] * n;
+/// into the particle): x - r n for a sphere, the support point of a superquadric. A candidate
+/// search (margin > 0) judges every shape by its bounding sphere: a body may turn a corner
+/// towards the wall before the next search without its centre moving.
+inline Vec3 deepestPoint(const ParticleStore& p, std::size_t i, const Vec3& n,
+                         double margin = 0.0) {
+    if (p.isSphere(i) || margin > 0.0) return p.x[i] - p.radius[i] * n;
     const Superquadric& s = p.shapes[static_cast<std::size_t>(p.shape[i])].geometry;
     return p.x[i] + p.q[i] * s.support(p.q[i].conjugate() * Vec3(-n));
 }

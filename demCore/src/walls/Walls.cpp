@@ -31,10 +31,7 @@ bool flatTouch(const ParticleStore& p, std::size_t i, const Vec3& o, const Vec3&
                std::int32_t element, double margin, WallTouch& out) {
     const double dc = (p.x[i] - o).dot(n);
     if (dc > p.radius[i] + margin || dc < -p.radius[i] - margin) return false;
-    // a candidate search (margin > 0) looks at the bounding sphere: the body may turn a corner
-    // towards the face before the next search without its centre moving
-    const bool bySphere = margin > 0.0 && !p.isSphere(i);
-    const Vec3 deep = bySphere ? Vec3(p.x[i] - p.radius[i] * n) : deepestPoint(p, i, n);
+    const Vec3 deep = deepestPoint(p, i, n, margin);
     const double overlap = -(deep - o).dot(n);
     if (!(overlap > -margin)) return false;
     out = {static_cast<std::uint32_t>(i), element, n, overlap, contactRadius(p, i),
@@ -77,25 +74,29 @@ CylinderWall::CylinderWall(std::string name, int material, Motion m, Vec3 base, 
 
 int CylinderWall::touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out,
                             double margin) const {
+    // the part of a point's offset from the axis that is perpendicular to it
+    auto radialOf = [&](const Vec3& x) {
+        const Vec3 rel = x - base_;
+        return Vec3(rel - rel.dot(axis_) * axis_);
+    };
     const double r = p.radius[i];
-    const Vec3 rel = p.x[i] - base_;
-    const double s = rel.dot(axis_);
-    const Vec3 radial = rel - s * axis_;
+    const double s = (p.x[i] - base_).dot(axis_);
+    const Vec3 radial = radialOf(p.x[i]);
     const double d = radial.norm();
     int n = 0;
     if (d + r > radius_ - margin && d > 0.0) {
-        // the point farthest from the axis: for a sphere along its centre's radial direction;
-        // for other shapes the support point, re-aimed twice along its own radial direction
+        // the point farthest from the axis: for a sphere (and a bounding sphere) along its
+        // centre's radial direction; for other shapes the support point, re-aimed twice along
+        // its own radial direction
         Vec3 outward = radial / d;
-        const bool bySphere = margin > 0.0 && !p.isSphere(i); // candidates: bounding sphere
-        Vec3 deep = bySphere ? Vec3(p.x[i] + r * outward) : deepestPoint(p, i, -outward);
-        for (int k = 0; k < 2 && !p.isSphere(i) && !bySphere; ++k) {
-            const Vec3 dr = (deep - base_) - (deep - base_).dot(axis_) * axis_;
+        Vec3 deep = deepestPoint(p, i, -outward, margin);
+        const bool trueShape = !p.isSphere(i) && !(margin > 0.0);
+        for (int k = 0; k < 2 && trueShape; ++k) {
+            const Vec3 dr = radialOf(deep);
             if (dr.norm() > 0.0) outward = dr / dr.norm();
             deep = deepestPoint(p, i, -outward);
         }
-        const Vec3 deepRadial = (deep - base_) - (deep - base_).dot(axis_) * axis_;
-        const double overlap = deepRadial.norm() - radius_;
+        const double overlap = radialOf(deep).norm() - radius_;
         if (overlap > -margin) {
             // concave shell: the effective radius of curvature is 1 / (1/r - 1/R)
             const double rc = contactRadius(p, i);
