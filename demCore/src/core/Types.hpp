@@ -8,6 +8,7 @@
 namespace dem {
 
 using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
 using Quat = Eigen::Quaterniond;
 using ParticleId = std::int64_t;
 

@@ -1,0 +1,202 @@
+#include "contact/ShapeContact.hpp"
+
+#include "shapes/SupportFunction.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dem {
+
+namespace {
+
+/// World-frame support of body b along the unit direction u.
+SupportValue worldSupport(const ContactBody& b, const Vec3& u) {
+    if (!b.shape) return sphereSupport(b.radius, u);
+    SupportValue s = superquadricSupport(*b.shape, b.rotation.transpose() * u);
+    s.point = b.rotation * s.point;
+    s.hessian = b.rotation * s.hessian * b.rotation.transpose();
+    return s;
+}
+
+/// g at one direction, with what the steps need.
+struct Trial {
+    Vec3 u;
+    double g;
+    Vec3 pi, pj; ///< support points relative to the centres
+    Mat3 hess;   ///< H_i(u) + H_j(-u)
+};
+
+/// Two unit vectors completing u to a right-handed orthonormal frame.
+void tangentBasis(const Vec3& u, Vec3& t1, Vec3& t2) {
+    const Vec3 a = std::abs(u.x()) < 0.6 ? Vec3::UnitX() : Vec3::UnitY();
+    t1 = (a - a.dot(u) * u).normalized();
+    t2 = u.cross(t1);
+}
+
+class Search {
+  public:
+    Search(const ContactBody& i, const ContactBody& j, const ShapeContactSettings& s)
+        : bi_(i), bj_(j), set_(s), d_(j.x - i.x), size_(i.radius + j.radius) {}
+
+    Trial eval(const Vec3& u) {
+        ++evaluations;
+        const SupportValue si = worldSupport(bi_, u);
+        const SupportValue sj = worldSupport(bj_, -u);
+        Trial t{u, si.h + sj.h - d_.dot(u), si.point, sj.point, si.hessian + sj.hessian};
+        if (t.g < best.g) best = t;
+        return t;
+    }
+
+    /// Newton (or scaled gradient) phase from u. Returns true when converged or separated.
+    bool newton(const Vec3& u) {
+        Trial cur = eval(u);
+        for (int it = 0; it < set_.maxIterations; ++it) {
+            if (cur.g < 0.0) return separated = true;
+            Vec3 t1, t2;
+            tangentBasis(cur.u, t1, t2);
+            const Vec3 r = cur.pi - cur.pj - d_; // gradient of g in R^3
+            const double g1 = t1.dot(r), g2 = t2.dot(r);
+            if (std::hypot(g1, g2) <= set_.tolerance * size_) return true;
+            const Vec3 Ht1 = cur.hess * t1, Ht2 = cur.hess * t2;
+            const double a = t1.dot(Ht1) - cur.g, b = t1.dot(Ht2), c = t2.dot(Ht2) - cur.g;
+            const double det = a * c - b * b;
+            double x1, x2;
+            if (a > 0.0 && c > 0.0 && det > 0.0) {
+                x1 = -(c * g1 - b * g2) / det;
+                x2 = -(a * g2 - b * g1) / det;
+                // Newton decrement: what the step promises to gain. Small enough, g is exact
+                // to the tolerance (near flat faces the direction is then still off by a tiny
+                // angle that g, and so the force, does not feel).
+                if (-(g1 * x1 + g2 * x2) <= set_.tolerance * size_) return true;
+            } else {
+                const double scale = std::max({0.5 * (a + c) + cur.g, cur.g, 1e-3 * size_});
+                x1 = -g1 / scale, x2 = -g2 / scale;
+            }
+            if (!lineSearch(cur, x1 * t1 + x2 * t2)) return false;
+            if (separated) return true;
+        }
+        return false;
+    }
+
+    /// Gradient descent with Barzilai-Borwein steps: slow but needs no curvature.
+    bool gradientDescent(const Vec3& u) {
+        Trial cur = eval(u);
+        double step = 1.0 / size_;
+        for (int it = 0; it < set_.maxFallbackIterations; ++it) {
+            if (cur.g < 0.0) return separated = true;
+            const Vec3 r = tangentialGradient(cur);
+            if (r.norm() <= set_.tolerance * size_) return true;
+            const Vec3 before = cur.u;
+            const double gBefore = cur.g;
+            if (!lineSearch(cur, -step * r)) return gBefore - cur.g <= set_.tolerance * size_;
+            if (separated) return true;
+            if (gBefore - cur.g <= 1e-3 * set_.tolerance * size_) return true;
+            // BB step from the change of tangential gradient along the move
+            const Vec3 s = cur.u - before;
+            const Vec3 y = tangentialGradient(cur) - r;
+            const double sy = s.dot(y);
+            step = sy > 0.0 ? s.squaredNorm() / sy : 2.0 * step;
+            step = std::min(step, 1.0 / (1e-6 * size_));
+        }
+        return false;
+    }
+
+    bool separated = false;
+    int evaluations = 0;
+    Trial best{Vec3::UnitZ(), HUGE_VAL, Vec3::Zero(), Vec3::Zero(), Mat3::Zero()};
+
+  private:
+    Vec3 tangentialGradient(const Trial& t) const { return t.pi - t.pj - t.g * t.u - d_; }
+
+    /// Slope of g along the great circle through t.u in the direction of the tangent step s
+    /// taken from `from`.
+    double slope(const Trial& t, const Vec3& from, const Vec3& s) const {
+        return tangentialGradient(t).dot(s) / (from + s).norm();
+    }
+
+    /// Line search along the tangent step s (at most a quarter turn): accepts a point that lowers
+    /// g enough (Armijo) where the slope has fallen to half (Wolfe). When a step overshoots the
+    /// minimum (the slope changes sign, as Newton does near flat faces, where g grows like
+    /// |angle|^(n/(n-1)) and the full step lands several times too far), the bracket is narrowed
+    /// by secant steps on the slope. Replaces cur; false if nothing lowered g (stalled).
+    bool lineSearch(Trial& cur, Vec3 s) {
+        const double len = s.norm();
+        if (len > 0.5) s *= 0.5 / len;
+        const Vec3 u0 = cur.u;
+        const double g0 = cur.g;
+        const double d0 = tangentialGradient(cur).dot(s); // < 0: descent
+        if (!(d0 < 0.0)) return false;
+        double lo = 0.0, dlo = d0, hi = -1.0, dhi = 0.0, alpha = 1.0;
+        Trial bestHere = cur;
+        for (int k = 0; k < 30; ++k) {
+            const Trial next = eval((u0 + alpha * s).normalized());
+            if (next.g < 0.0) {
+                cur = next;
+                separated = true;
+                return true;
+            }
+            if (next.g < bestHere.g) bestHere = next;
+            const double dn = slope(next, u0, alpha * s) / alpha; // per unit alpha
+            const bool armijo = next.g <= g0 + 1e-4 * alpha * d0;
+            if (armijo && std::abs(dn) <= 0.5 * std::abs(d0)) {
+                cur = next;
+                return true;
+            }
+            if (!armijo || dn > 0.0) {
+                hi = alpha, dhi = dn;
+            } else {
+                lo = alpha, dlo = dn;
+            }
+            if (hi < 0.0) { // still going down at the full step: accept it
+                cur = next;
+                return true;
+            }
+            // next trial: secant on the slope inside the bracket, kept off its ends
+            double t = (dhi > 0.0 && dlo < 0.0) ? lo + (hi - lo) * dlo / (dlo - dhi)
+                                                : 0.5 * (lo + hi);
+            t = std::clamp(t, lo + 0.05 * (hi - lo), hi - 0.05 * (hi - lo));
+            if ((hi - lo) * len < 1e-15) break;
+            alpha = t;
+        }
+        if (bestHere.g < g0) {
+            cur = bestHere;
+            return true;
+        }
+        return false;
+    }
+
+    const ContactBody& bi_;
+    const ContactBody& bj_;
+    const ShapeContactSettings& set_;
+    Vec3 d_;
+    double size_;
+};
+
+} // namespace
+
+ShapeContact shapeContact(const ContactBody& i, const ContactBody& j, const Vec3& guess,
+                          const ShapeContactSettings& settings) {
+    ShapeContact c;
+    const Vec3 d = j.x - i.x;
+    const double dist = d.norm();
+    const Vec3 centreLine = dist > 0.0 ? Vec3(d / dist) : Vec3::UnitZ();
+    const double gn = guess.norm();
+    const Vec3 start = gn > 0.0 ? Vec3(guess / gn) : centreLine;
+
+    Search s(i, j, settings);
+    bool ok = s.newton(start);
+    if (!ok && !s.separated) {
+        c.fellBack = true;
+        ok = s.gradientDescent(gn > 0.0 ? centreLine : s.best.u);
+    }
+    c.iterations = s.evaluations;
+    const Trial& t = s.best;
+    c.overlap = t.g;
+    c.normal = -t.u;
+    c.touching = !s.separated && t.g > 0.0;
+    c.unresolved = !ok && !s.separated;
+    c.point = 0.5 * (i.x + t.pi + j.x + t.pj);
+    return c;
+}
+
+} // namespace dem

@@ -1,0 +1,103 @@
+#include "shapes/SupportFunction.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dem {
+
+namespace {
+
+/// N(u, v) = (u^q + v^q)^(1/q) for u, v >= 0 with its gradient and Hessian. With ru = u / N:
+/// dN/du = ru^(q-1), d2N/du2 = (q-1)/N (ru^(q-2) - ru^(2q-2)), d2N/dudv = -(q-1)/N gu gv.
+/// ru^(q-2) grows without bound as ru -> 0 when q < 2 (a flat face); it is capped.
+struct DualNorm2 {
+    double value = 0.0;
+    double g[2] = {0.0, 0.0};
+    double H[2][2] = {{0.0, 0.0}, {0.0, 0.0}};
+};
+
+DualNorm2 dualNorm2(double q, double u, double v, double cap) {
+    DualNorm2 r;
+    const double top = std::max(u, v);
+    if (top <= 0.0) return r;
+    if (q == 2.0) {
+        r.value = std::hypot(u, v);
+    } else {
+        // scaled by the larger so that the powers neither overflow nor underflow
+        const double pu = std::pow(u / top, q), pv = std::pow(v / top, q);
+        r.value = top * std::pow(pu + pv, 1.0 / q);
+    }
+    const double ru = u / r.value, rv = v / r.value;
+    double t[2];
+    if (q == 2.0) {
+        r.g[0] = ru, r.g[1] = rv;
+        t[0] = t[1] = 1.0;
+    } else {
+        r.g[0] = std::pow(ru, q - 1.0), r.g[1] = std::pow(rv, q - 1.0);
+        t[0] = ru > 0.0 ? std::min(r.g[0] / ru, cap) : cap;
+        t[1] = rv > 0.0 ? std::min(r.g[1] / rv, cap) : cap;
+    }
+    const double k = (q - 1.0) / r.value;
+    r.H[0][0] = k * (t[0] - r.g[0] * r.g[0]);
+    r.H[1][1] = k * (t[1] - r.g[1] * r.g[1]);
+    r.H[0][1] = r.H[1][0] = -k * r.g[0] * r.g[1];
+    return r;
+}
+
+} // namespace
+
+SupportValue superquadricSupport(const Superquadric& s, const Vec3& d) {
+    const Vec3& ax = s.halfAxes;
+    const double q1 = s.n1 / (s.n1 - 1.0), q2 = s.n2 / (s.n2 - 1.0);
+    // everything is worked out on w = |z| and the signs put back at the end
+    const Vec3 z = ax.cwiseProduct(d);
+    const double w[3] = {std::abs(z.x()), std::abs(z.y()), std::abs(z.z())};
+    const double cap = kFlatCurvatureRatio;
+
+    const DualNorm2 plane = dualNorm2(q2, w[0], w[1], cap);
+    const DualNorm2 out = dualNorm2(q1, plane.value, w[2], cap);
+
+    SupportValue sv;
+    sv.h = out.value;
+    double g[3] = {out.g[0] * plane.g[0], out.g[0] * plane.g[1], out.g[1]};
+    // H_w = J^T H_out J + dh/drho H_plane, J = d(rho, w3)/dw = [[g_plane, 0], [0, 0, 1]]
+    double H[3][3];
+    const double J[2][3] = {{plane.g[0], plane.g[1], 0.0}, {0.0, 0.0, 1.0}};
+    for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+            double v = 0.0;
+            for (int k = 0; k < 2; ++k)
+                for (int l = 0; l < 2; ++l)
+                    v += J[k][a] * out.H[k][l] * J[l][b];
+            H[a][b] = v;
+        }
+    if (plane.value > 0.0) {
+        for (int a = 0; a < 2; ++a)
+            for (int b = 0; b < 2; ++b)
+                H[a][b] += out.g[0] * plane.H[a][b];
+    } else {
+        // along the body z axis: the xy curvature of a face with q1 < 2 is flat (capped); of an
+        // n1 = 2 rim it is the limit (q1-1)/h of the plane's norm, the same in every direction
+        const double flat = q1 == 2.0 ? 1.0 / out.value : cap / std::max(out.value, 1e-300);
+        H[0][0] += flat;
+        H[1][1] += flat;
+    }
+    const double sign[3] = {z.x() < 0.0 ? -1.0 : 1.0, z.y() < 0.0 ? -1.0 : 1.0,
+                            z.z() < 0.0 ? -1.0 : 1.0};
+    for (int a = 0; a < 3; ++a) {
+        sv.point[a] = ax[a] * sign[a] * g[a];
+        for (int b = 0; b < 3; ++b)
+            sv.hessian(a, b) = ax[a] * ax[b] * sign[a] * sign[b] * H[a][b];
+    }
+    return sv;
+}
+
+SupportValue sphereSupport(double r, const Vec3& d) {
+    SupportValue sv;
+    sv.h = r;
+    sv.point = r * d;
+    sv.hessian = r * (Mat3::Identity() - d * d.transpose());
+    return sv;
+}
+
+} // namespace dem
