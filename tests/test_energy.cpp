@@ -82,3 +82,58 @@ TEST(EnergyConservation, DampedFrictionalBudgetCloses) {
     std::printf("damped budget: worst relative imbalance %.3e, dissipated %.3e of %.3e J\n", worst,
                 b.tally.dissipated(), E0);
 }
+
+namespace {
+
+/// Relative energy drift of an elastic, frictionless gas of blocky superquadrics (m = 4, aspect
+/// up to 1.6) in a box, started on a lattice with random orientations, velocities and spins.
+double superquadricGasDrift(double stepsPerCollision, int steps, std::size_t* contacts) {
+    auto s = demtest::makeSim(2500.0);
+    demtest::setLinearLaw(*s, 1e4, 1.0, 0.0);
+    const double L = 0.05;
+    s->walls.push_back(std::make_unique<BoxWall>("box", 1, Vec3::Zero(), Vec3::Constant(L)));
+    std::mt19937_64 rng(5);
+    std::normal_distribution<double> nd(0.0, 1.0 / std::sqrt(3.0));
+    const Superquadric grain = Superquadric::uniform(0.0032, 0.0025, 0.002, 4.0);
+    const int per = 5; // 125 grains, spacing 10 mm
+    for (int a = 0; a < per; ++a)
+        for (int b = 0; b < per; ++b)
+            for (int c = 0; c < per; ++c) {
+                Quat q(nd(rng), nd(rng), nd(rng), nd(rng));
+                q.normalize();
+                const Vec3 x = (Vec3(a, b, c) + Vec3::Constant(0.5)) * (L / per);
+                s->particles.addSuperquadric(s->particles.size(), 0, grain, 2500.0, x, q,
+                                             Vec3(nd(rng), nd(rng), nd(rng)),
+                                             100.0 * Vec3(nd(rng), nd(rng), nd(rng)));
+            }
+    s->dt = s->minCollisionTime(1.0) / stepsPerCollision;
+    s->skin = 0.001;
+    s->initialise();
+    const double E0 = s->energy().total();
+    *contacts = 0;
+    for (int k = 0; k < steps; ++k) {
+        s->step();
+        *contacts += s->contactStats().contacts - s->contactStats().wallContacts;
+        EXPECT_EQ(s->contactStats().shapeUnresolved, 0u);
+    }
+    EXPECT_LT(s->tally().dissipated(), 1e-12 * E0);
+    return std::abs(s->energy().total() - E0) / E0;
+}
+
+} // namespace
+
+TEST(EnergyConservation, ElasticFrictionlessSuperquadricGasKeepsEnergy) {
+    // Like the sphere gas, but energy also moves between translation and rotation at every
+    // off-centre blow. Held to the sphere gas's bounds (measured: 2.9e-6 at t_c/50, 4.2e-6 at
+    // t_c/100 over the same 200 t_c: too small to show the dt^2 trend above round-off and the
+    // phase of the last collisions, so no convergence ratio is asked).
+    std::size_t c100 = 0, c50 = 0;
+    const double d50 = superquadricGasDrift(50, 10000, &c50);
+    const double d100 = superquadricGasDrift(100, 20000, &c100);
+    std::printf("superquadric gas: drift %.3g at t_c/50, %.3g at t_c/100 (%zu, %zu pair-contact "
+                "steps)\n",
+                d50, d100, c50, c100);
+    EXPECT_GT(c100, 2000u); // grains really met one another
+    EXPECT_LT(d100, 1e-4) << "drift at t_c/100";
+    EXPECT_LT(d50, 5e-4) << "drift at t_c/50";
+}

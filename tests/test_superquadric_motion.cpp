@@ -140,14 +140,3 @@ TEST(SuperquadricMotion, DampedBouncesCloseTheEnergyBooks) {
     EXPECT_LT(worst, 2e-3);
     std::cout << "energy books: worst closure " << worst << " of the initial energy\n";
 }
-
-TEST(SuperquadricMotion, PairsWithSuperquadricsAreRefusedUntilTheirContactExists) {
-    auto s = grainOverFloor(0.5, 0.5, Quat::Identity(), Vec3(0, 0, 0.01));
-    s->particles.addSphere(1, 0, 0.002, 2500.0, Vec3(0.02, 0, 0.01));
-    try {
-        s->initialise();
-        FAIL() << "a superquadric beside another particle must be refused";
-    } catch (const RunError& e) {
-        EXPECT_NE(std::string(e.what()).find("not implemented"), std::string::npos) << e.what();
-    }
-}

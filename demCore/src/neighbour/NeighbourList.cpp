@@ -45,17 +45,22 @@ void NeighbourList::buildFrom(const ParticleStore& p, const std::vector<Vec3>& r
     // the old list stays alive until its history has moved onto the new one
     std::vector<std::uint32_t> oldOffset, oldNeighbour;
     std::vector<ContactHistory> oldHistory;
+    std::vector<Vec3> oldHints;
     std::vector<ParticleId> oldIds;
     oldOffset.swap(offset_);
     oldNeighbour.swap(neighbour_);
     oldHistory.swap(history_);
+    oldHints.swap(hint_);
     oldIds.swap(idOf_);
     neighbour_.reserve(oldNeighbour.size() + oldNeighbour.size() / 8);
     skin_ = skin;
     xRef_ = refPositions;
     buildPairs(p, refPositions);
     history_.assign(neighbour_.size(), ContactHistory{});
-    if (!oldHistory.empty()) carryHistory(p, oldOffset, oldNeighbour, oldHistory, oldIds);
+    // contact directions only where the narrow phase needs them (some particle is not a sphere)
+    if (!p.shapes.empty()) hint_.assign(neighbour_.size(), Vec3::Zero());
+    if (!oldHistory.empty())
+        carryHistory(p, oldOffset, oldNeighbour, oldHistory, oldHints, oldIds);
     idOf_ = p.id;
     ++builds_;
 }
@@ -64,6 +69,7 @@ void NeighbourList::carryHistory(const ParticleStore& p,
                                  const std::vector<std::uint32_t>& oldOffset,
                                  const std::vector<std::uint32_t>& oldNeighbour,
                                  const std::vector<ContactHistory>& oldHistory,
+                                 const std::vector<Vec3>& oldHints,
                                  const std::vector<ParticleId>& oldIds) {
     // Where each particle was in the old list: the same place unless particles were re-ordered,
     // added or removed since; then found by id.
@@ -85,22 +91,26 @@ void NeighbourList::carryHistory(const ParticleStore& p,
     }
     const std::size_t oldRows = oldOffset.empty() ? 0 : oldOffset.size() - 1;
     // the old pair (a, b) sits in row a or row b of the half list; rows are short
-    auto find = [&](std::uint32_t row, std::uint32_t other) -> const ContactHistory* {
-        if (row >= oldRows) return nullptr;
+    auto find = [&](std::uint32_t row, std::uint32_t other) -> std::uint32_t {
+        if (row >= oldRows) return kNone;
         for (std::uint32_t k = oldOffset[row]; k < oldOffset[row + 1]; ++k)
-            if (oldNeighbour[k] == other) return &oldHistory[k];
-        return nullptr;
+            if (oldNeighbour[k] == other) return k;
+        return kNone;
     };
+    const bool hints = !hint_.empty() && oldHints.size() == oldHistory.size();
     for (std::size_t i = 0; i < n; ++i) {
         const std::uint32_t oi = oldIndex[i];
         if (oi == kNone) continue;
         for (std::uint32_t k = offset_[i]; k < offset_[i + 1]; ++k) {
             const std::uint32_t oj = oldIndex[neighbour_[k]];
             if (oj == kNone) continue;
-            if (const ContactHistory* h = find(oi, oj)) {
-                history_[k] = *h;
-            } else if (const ContactHistory* r = find(oj, oi)) {
-                history_[k].tangentialSpring = -r->tangentialSpring; // listed the other way
+            if (const std::uint32_t h = find(oi, oj); h != kNone) {
+                history_[k] = oldHistory[h];
+                if (hints) hint_[k] = oldHints[h];
+            } else if (const std::uint32_t r = find(oj, oi); r != kNone) {
+                // listed the other way round: both are directed quantities
+                history_[k].tangentialSpring = -oldHistory[r].tangentialSpring;
+                if (hints) hint_[k] = -oldHints[r];
             }
         }
     }

@@ -43,6 +43,11 @@ class NeighbourList {
     const std::vector<std::uint32_t>& offsets() const { return offset_; }
     const std::vector<std::uint32_t>& neighbours() const { return neighbour_; }
     std::vector<ContactHistory>& history() { return history_; }
+    /// Per pair, the last contact direction found by the narrow phase (unit, from the row's
+    /// particle into the other; zero: none yet), the warm start of the next step. Empty unless
+    /// some particle is not a sphere. Carried across rebuilds with the history; not saved in
+    /// restarts (a restarted run starts from the centre lines and converges to the same normals).
+    std::vector<Vec3>& contactHints() { return hint_; }
     const std::vector<Vec3>& referencePositions() const { return xRef_; }
     double skin() const { return skin_; }
 
@@ -57,11 +62,12 @@ class NeighbourList {
     void carryHistory(const ParticleStore& p, const std::vector<std::uint32_t>& oldOffset,
                       const std::vector<std::uint32_t>& oldNeighbour,
                       const std::vector<ContactHistory>& oldHistory,
-                      const std::vector<ParticleId>& oldIds);
+                      const std::vector<Vec3>& oldHints, const std::vector<ParticleId>& oldIds);
 
     std::vector<std::uint32_t> offset_;
     std::vector<std::uint32_t> neighbour_;
     std::vector<ContactHistory> history_;
+    std::vector<Vec3> hint_;
     std::vector<Vec3> xRef_;
     std::vector<ParticleId> idOf_; ///< ids at the last build, to re-key history
     double skin_ = 0.0;

@@ -7,9 +7,14 @@
 //
 // Called from inside an OpenMP parallel region by every thread: the `omp for` splits the rows
 // of the half neighbour list into static blocks. Each thread adds into its own force buffers.
+//
+// Pairs with a non-spherical particle take the convex narrow phase (contact/ShapeContact.hpp)
+// once their bounding spheres meet; that branch is compiled in only when the case has such
+// particles, so sphere beds run the loop they always ran.
 #pragma once
 
 #include "contact/ContactLaw.hpp"
+#include "contact/ShapeContact.hpp"
 #include "particles/ParticleStore.hpp"
 
 #include <algorithm>
@@ -24,9 +29,27 @@ namespace dem {
 struct ContactStats {
     std::size_t contacts = 0; ///< particle-particle and particle-wall
     std::size_t wallContacts = 0;
-    double meanOverlap = 0.0; ///< mean of overlap / smaller diameter
+    double meanOverlap = 0.0; ///< mean of overlap / smaller (volume-equivalent) diameter
     double maxOverlap = 0.0;
     double elasticEnergy = 0.0; ///< stored in all springs
+    // narrow phase of pairs with a non-spherical particle (bounding spheres overlapping)
+    std::size_t shapePairs = 0;       ///< pairs examined
+    std::size_t shapeEvaluations = 0; ///< support-function evaluations they took
+    std::size_t shapeFallbacks = 0;   ///< pairs where Newton stalled and the fallback ran
+    std::size_t shapeUnresolved = 0;  ///< pairs where neither converged
+
+    /// Adds another thread's counts (the overlap mean is summed; divide once at the end).
+    void add(const ContactStats& c) {
+        contacts += c.contacts;
+        wallContacts += c.wallContacts;
+        meanOverlap += c.meanOverlap;
+        maxOverlap = std::max(maxOverlap, c.maxOverlap);
+        elasticEnergy += c.elasticEnergy;
+        shapePairs += c.shapePairs;
+        shapeEvaluations += c.shapeEvaluations;
+        shapeFallbacks += c.shapeFallbacks;
+        shapeUnresolved += c.shapeUnresolved;
+    }
 };
 
 /// What the energy books need of one contact: its bodies, arms and dissipative force parts.
@@ -59,6 +82,12 @@ struct ContactCounter {
         slip += f.slipDissipation;
         records.push_back(r);
     }
+    void countShape(const ShapeContact& c) {
+        ++stats.shapePairs;
+        stats.shapeEvaluations += static_cast<std::size_t>(c.iterations);
+        stats.shapeFallbacks += c.fellBack;
+        stats.shapeUnresolved += c.unresolved;
+    }
 };
 
 /// Everything one thread's share of the pair loop reads and writes.
@@ -75,6 +104,10 @@ struct PairSweep {
     Vec3* force; ///< this thread's buffers
     Vec3* torque;
     ContactCounter& counter;
+    /// beside each pair, the narrow phase's last direction (NeighbourList::contactHints);
+    /// nullptr when every particle is a sphere
+    Vec3* hint = nullptr;
+    ShapeContactSettings shapeSettings{};
 };
 
 namespace detail {
@@ -92,7 +125,56 @@ DEM_ALWAYS_INLINE ContactForce evaluateLaw(const Law& law, const ContactGeometry
 /// pairs of a row examined together (rows of large particles among small ones are long)
 constexpr std::uint32_t kChunk = 64;
 
-template <class Law, bool Energy> void sweepPairsImpl(PairSweep& s) {
+/// Particle i of the store as the narrow phase sees it.
+inline ContactBody contactBody(const ParticleStore& p, std::size_t i) {
+    const std::int32_t k = p.shape[i];
+    if (k < 0) return {p.x[i], Mat3::Identity(), nullptr, p.radius[i]};
+    return {p.x[i], p.q[i].toRotationMatrix(), &p.shapes[static_cast<std::size_t>(k)].geometry,
+            p.radius[i]};
+}
+
+/// Radius of the sphere of equal volume (what effective radii and overlap statistics use).
+inline double equivalentRadius(const ParticleStore& p, std::size_t i) {
+    const std::int32_t k = p.shape[i];
+    return k < 0 ? p.radius[i]
+                 : 0.5 * p.shapes[static_cast<std::size_t>(k)].properties.equivalentDiameter;
+}
+
+/// One pair (i, j) with a non-spherical particle whose bounding spheres overlap (list slot k):
+/// narrow phase, then the law with arms from the centres to the contact point.
+template <class Law, bool Energy>
+void shapedPair(PairSweep& s, std::uint32_t i, std::uint32_t j, std::uint32_t k, const Law& law,
+                Vec3& Fi, Vec3& Ti) {
+    const ParticleStore& p = s.p;
+    const ShapeContact c = shapeContact(contactBody(p, i), contactBody(p, j), s.hint[k],
+                                        s.shapeSettings);
+    s.counter.countShape(c);
+    s.hint[k] = -c.normal; // the optimum, or the separating direction: next step's start
+    if (!c.touching) {
+        s.history[k].tangentialSpring.setZero();
+        return;
+    }
+    const Vec3 ai = c.point - p.x[i], aj = c.point - p.x[j];
+    ContactGeometry g;
+    g.normal = c.normal;
+    g.overlap = c.overlap;
+    g.vRel = p.v[i] + p.omega[i].cross(ai) - p.v[j] - p.omega[j].cross(aj);
+    g.omegaRel = p.omega[i] - p.omega[j];
+    const double rei = equivalentRadius(p, i), rej = equivalentRadius(p, j);
+    g.effRadius = rei * rej / (rei + rej);
+    g.effMass = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
+    const ContactForce f = evaluateLaw(law, g, s.history[k], s.dt);
+    Fi += f.force;
+    s.force[j] -= f.force;
+    Ti += ai.cross(f.force) + f.rollingTorque;
+    s.torque[j] -= aj.cross(f.force) + f.rollingTorque;
+    s.counter.count(g.overlap / (2.0 * std::min(rei, rej)), f);
+    if constexpr (Energy)
+        s.counter.book(f, {i, static_cast<std::int32_t>(j), ai, aj, f.force, f.normalDamping,
+                           f.tangentialDamping, f.friction, f.rollingTorque});
+}
+
+template <class Law, bool Energy, bool Shapes> void sweepPairsImpl(PairSweep& s) {
     const ParticleStore& p = s.p;
     const Vec3* x = p.x.data();
     const Vec3* v = p.v.data();
@@ -100,6 +182,7 @@ template <class Law, bool Energy> void sweepPairsImpl(PairSweep& s) {
     const double* rad = p.radius.data();
     const double* mass = p.mass.data();
     const int* type = p.type.data();
+    const std::int32_t* shape = p.shape.data();
     Vec3* F = s.force;
     Vec3* T = s.torque;
 #pragma omp for schedule(static)
@@ -122,10 +205,19 @@ template <class Law, bool Energy> void sweepPairsImpl(PairSweep& s) {
                 m += t;
                 // apart: the next touch starts fresh (a multiply, not a branch)
                 s.history[k].tangentialSpring *= static_cast<double>(t);
+                if constexpr (Shapes) s.hint[k] *= static_cast<double>(t);
             }
             for (unsigned c = 0; c < m; ++c) {
                 const std::uint32_t k = touching[c];
                 const std::uint32_t j = s.neighbour[k];
+                if constexpr (Shapes) {
+                    if (shape[i] >= 0 || shape[j] >= 0) {
+                        shapedPair<Law, Energy>(s, static_cast<std::uint32_t>(i), j, k,
+                                                static_cast<const Law&>(*lawRow[type[j]]), Fi,
+                                                Ti);
+                        continue;
+                    }
+                }
                 const Vec3 d = xi - x[j];
                 const double rj = rad[j];
                 const double rs = ri + rj;
@@ -168,10 +260,17 @@ template <class Law, bool Energy> void sweepPairsImpl(PairSweep& s) {
 
 /// The pair loop for law class Law: every law of the sweep must be a Law (or derived from it).
 template <class Law> void sweepPairs(PairSweep& s) {
-    if (s.energy)
-        detail::sweepPairsImpl<Law, true>(s);
-    else
-        detail::sweepPairsImpl<Law, false>(s);
+    if (s.hint) {
+        if (s.energy)
+            detail::sweepPairsImpl<Law, true, true>(s);
+        else
+            detail::sweepPairsImpl<Law, false, true>(s);
+    } else {
+        if (s.energy)
+            detail::sweepPairsImpl<Law, true, false>(s);
+        else
+            detail::sweepPairsImpl<Law, false, false>(s);
+    }
 }
 
 } // namespace dem

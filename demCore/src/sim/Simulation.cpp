@@ -74,13 +74,6 @@ double Simulation::minCollisionTime(double impactSpeed) const {
 }
 
 void Simulation::initialise() {
-    // Until the superquadric pair contact exists (issue 4) the pair loop would treat a
-    // superquadric as a sphere of its bounding radius: refuse rather than compute that.
-    const std::size_t shaped = static_cast<std::size_t>(std::count_if(
-        particles.shape.begin(), particles.shape.end(), [](int k) { return k >= 0; }));
-    if (shaped > 0 && particles.size() > 1)
-        throw RunError("superquadric particles can only be simulated alone (with walls) for now: "
-                       "contacts between a superquadric and another particle are not implemented");
     chooseThreads();
     for (auto& w : walls)
         w->setTime(time_);
@@ -167,12 +160,7 @@ void Simulation::computeForces() {
             wallTorque_[w] += tl.wallTorque[w];
         }
     for (const ThreadLocal& tl : threadLocal_) {
-        const ContactStats& c = tl.counter.stats;
-        stats_.contacts += c.contacts;
-        stats_.wallContacts += c.wallContacts;
-        stats_.meanOverlap += c.meanOverlap;
-        stats_.maxOverlap = std::max(stats_.maxOverlap, c.maxOverlap);
-        stats_.elasticEnergy += c.elasticEnergy;
+        stats_.add(tl.counter.stats);
         if (trackEnergy) tally_.friction += tl.counter.slip;
     }
     if (stats_.contacts > 0) stats_.meanOverlap /= static_cast<double>(stats_.contacts);
@@ -277,7 +265,8 @@ void Simulation::pairContacts() {
                         trackEnergy,
                         F,
                         T,
-                        tl.counter};
+                        tl.counter,
+                        nlist_.contactHints().empty() ? nullptr : nlist_.contactHints().data()};
         kernel_(sweep);
         // implicit barrier at the end of the kernel's loop: all buffers complete; sum them
         if (nThreads > 1) {
@@ -349,7 +338,7 @@ void Simulation::wallContacts() {
                         (point - wall.motion().origin).cross(f.force) + f.rollingTorque;
 
                     ++tl.counter.stats.wallContacts;
-                    tl.counter.count(t.overlap / (2.0 * p.radius[i]), f);
+                    tl.counter.count(t.overlap / (2.0 * detail::equivalentRadius(p, i)), f);
                     if (trackEnergy)
                         tl.counter.book(f, {static_cast<std::uint32_t>(i),
                                             -1 - static_cast<std::int32_t>(w), armI, Vec3::Zero(),
