@@ -210,9 +210,85 @@ class PlacementGrid {
 
 } // namespace
 
+namespace {
+
+/// A number of the case file that may also be a distribution block.
+SizeDistribution numberOrDistribution(const Dict& d, const std::string& key, double fallback,
+                                      double lo, double hi) {
+    SizeDistribution s = SizeDistribution::fixed(fallback);
+    if (d.isMap(key)) s = SizeDistribution::read(d.sub(key));
+    else if (d.has(key)) s = SizeDistribution::fixed(d.getInRange(key, lo, hi));
+    if (s.minDiameter() < lo || s.maxDiameter() > hi) {
+        std::ostringstream m;
+        m << "a distribution whose values stay in [" << lo << ", " << hi << "] (it spans "
+          << s.minDiameter() << " to " << s.maxDiameter() << ")";
+        d.fail(key, m.str());
+    }
+    return s;
+}
+
+} // namespace
+
+ShapeDistribution ShapeDistribution::read(const Dict& d) {
+    ShapeDistribution s;
+    s.superquadric_ = d.getChoice("type", {"sphere", "superquadric"}) == "superquadric";
+    if (!s.superquadric_) {
+        d.rejectUnknown();
+        return s;
+    }
+    // exponents: tested to 10 (docs/models/superquadric.md); Superquadric accepts up to 50
+    if (d.has("exponent") && (d.has("exponentAxial") || d.has("exponentRadial")))
+        d.fail("exponent", "either 'exponent' (Cleary's m) or 'exponentAxial' and "
+                           "'exponentRadial', not both");
+    if (d.has("exponentAxial") || d.has("exponentRadial")) {
+        for (const auto& [k, other] : {std::pair<std::string, std::string>{"exponentAxial",
+                                                                           "exponentRadial"},
+                                       {"exponentRadial", "exponentAxial"}})
+            if (d.has(k) && !d.has(other))
+                d.fail(k, "'" + other + "' beside it: the two-exponent form needs both "
+                          "(exponentAxial n1 between z and the xy plane, exponentRadial n2 "
+                          "within it)");
+        s.twoExponents_ = true;
+        s.n1_ = numberOrDistribution(d, "exponentAxial", 2.0, 2.0, 50.0);
+        s.n2_ = numberOrDistribution(d, "exponentRadial", 2.0, 2.0, 50.0);
+    } else {
+        s.n1_ = numberOrDistribution(d, "exponent", 2.0, 2.0, 50.0);
+    }
+    s.b_ = numberOrDistribution(d, "aspectRatioB", 1.0, 0.1, 10.0);
+    s.c_ = numberOrDistribution(d, "aspectRatioC", 1.0, 0.1, 10.0);
+    if (d.isMap("orientation")) {
+        const Dict o = d.sub("orientation");
+        const Vec3 axis = o.getVec3("axis");
+        if (!(axis.norm() > 0)) o.fail("axis", "a non-zero vector");
+        s.randomOrientation_ = false;
+        s.fixed_ = Quat(Eigen::AngleAxisd(o.getDouble("angle") * kPi / 180.0, axis.normalized()));
+        o.rejectUnknown();
+    } else {
+        s.randomOrientation_ = d.getChoice("orientation", {"random"}, "random") == "random";
+    }
+    d.rejectUnknown();
+    return s;
+}
+
+Superquadric ShapeDistribution::sample(double d, std::mt19937_64& rng) const {
+    const double n1 = n1_.sample(rng);
+    const double n2 = twoExponents_ ? n2_.sample(rng) : n1;
+    const double b = b_.sample(rng), c = c_.sample(rng);
+    return superquadricOfEquivalentDiameter(d, b, c, n1, n2);
+}
+
+Quat ShapeDistribution::orientation(std::mt19937_64& rng) const {
+    if (!randomOrientation_) return fixed_;
+    // uniform on the rotation group: a normalised 4D Gaussian
+    std::normal_distribution<double> n(0.0, 1.0);
+    Quat q(n(rng), n(rng), n(rng), n(rng));
+    return q.normalized();
+}
+
 std::size_t fillRegion(ParticleStore& p, const FillRequest& req, std::mt19937_64& rng,
                        const std::string& where) {
-    // draw the sizes first: by count, or until the target solid volume is reached
+    // draw the sizes (volume-equivalent diameters) first: by count, or until the target solid
+    // volume is reached; then each one's shape
     std::vector<double> diam;
     if (req.count > 0) {
         for (std::size_t k = 0; k < req.count; ++k)
@@ -228,9 +304,24 @@ std::size_t fillRegion(ParticleStore& p, const FillRequest& req, std::mt19937_64
                 throw CaseError(where + ": more than 5e7 particles requested");
         }
     }
+    struct Grain {
+        double r; ///< radius for placement: the sphere's, or the shape's bounding radius
+        double d;
+        Superquadric shape;
+    };
+    std::vector<Grain> grains;
+    grains.reserve(diam.size());
+    for (double d : diam) {
+        Grain g{0.5 * d, d, {}};
+        if (!req.shapes.spheres()) {
+            g.shape = req.shapes.sample(d, rng);
+            g.r = shapeProperties(g.shape).boundingRadius;
+        }
+        grains.push_back(g);
+    }
     // big ones first: they are the hard ones to fit
-    std::sort(diam.begin(), diam.end(), std::greater<double>());
-    const double dMax = diam.empty() ? 0 : diam.front();
+    std::sort(grains.begin(), grains.end(), [](const Grain& a, const Grain& b) { return a.r > b.r; });
+    const double dMax = grains.empty() ? 0 : 2.0 * grains.front().r;
     PlacementGrid grid(std::max(dMax, 1e-12));
     double rMaxExisting = 0;
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -239,45 +330,49 @@ std::size_t fillRegion(ParticleStore& p, const FillRequest& req, std::mt19937_64
     }
     const double rMax = std::max(0.5 * dMax, rMaxExisting);
     std::size_t added = 0;
+    auto add = [&](const Grain& g, const Vec3& c) {
+        grid.add(c, g.r);
+        if (req.shapes.spheres())
+            p.addSphere(p.nextId(), req.material, g.r, req.density, c, req.velocity);
+        else
+            p.addSuperquadric(p.nextId(), req.material, g.shape, req.density, c,
+                              req.shapes.orientation(rng), req.velocity);
+        ++added;
+    };
 
     if (req.lattice) {
-        // jittered cubic lattice with spacing just above the largest diameter
+        // jittered cubic lattice with spacing just above the largest (bounding) diameter
         const double a = 1.02 * dMax;
         std::uniform_real_distribution<double> jit(-0.005 * a, 0.005 * a);
         const Vec3 lo = req.region.lo(), hi = req.region.hi();
         std::size_t k = 0;
-        for (double z = lo.z() + 0.5 * a; z < hi.z() && k < diam.size(); z += a)
-            for (double y = lo.y() + 0.5 * a; y < hi.y() && k < diam.size(); y += a)
-                for (double x = lo.x() + 0.5 * a; x < hi.x() && k < diam.size(); x += a) {
+        for (double z = lo.z() + 0.5 * a; z < hi.z() && k < grains.size(); z += a)
+            for (double y = lo.y() + 0.5 * a; y < hi.y() && k < grains.size(); y += a)
+                for (double x = lo.x() + 0.5 * a; x < hi.x() && k < grains.size(); x += a) {
                     const Vec3 c(x + jit(rng), y + jit(rng), z + jit(rng));
-                    const double r = 0.5 * diam[k];
+                    const double r = grains[k].r;
                     if (!req.region.fits(c, r) || !grid.free(c, r, rMax)) continue;
-                    grid.add(c, r);
-                    p.addSphere(p.nextId(), req.material, r, req.density, c, req.velocity);
-                    ++k, ++added;
+                    add(grains[k++], c);
                 }
-        if (k < diam.size())
+        if (k < grains.size())
             throw CaseError(where + ": the lattice holds only " + std::to_string(k) + " of the " +
-                            std::to_string(diam.size()) +
+                            std::to_string(grains.size()) +
                             " particles requested; enlarge the region or lower 'packing'/'count'");
         return added;
     }
 
-    for (double d : diam) {
-        const double r = 0.5 * d;
+    for (const Grain& g : grains) {
         bool placed = false;
         for (int attempt = 0; attempt < 2000 && !placed; ++attempt) {
-            const Vec3 c = req.region.randomPoint(r, rng);
-            if (req.region.fits(c, r) && grid.free(c, r, rMax)) {
-                grid.add(c, r);
-                p.addSphere(p.nextId(), req.material, r, req.density, c, req.velocity);
+            const Vec3 c = req.region.randomPoint(g.r, rng);
+            if (req.region.fits(c, g.r) && grid.free(c, g.r, rMax)) {
+                add(g, c);
                 placed = true;
-                ++added;
             }
         }
         if (!placed)
             throw CaseError(where + ": could only place " + std::to_string(added) + " of " +
-                            std::to_string(diam.size()) +
+                            std::to_string(grains.size()) +
                             " particles without overlap (random insertion jams near a solid "
                             "fraction of 0.3); lower 'packing', enlarge the region, or set "
                             "'arrangement: lattice'");

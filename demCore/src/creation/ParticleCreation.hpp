@@ -30,6 +30,29 @@ class SizeDistribution {
     std::vector<double> sizes_, cumulative_; ///< table: sizes and cumulative number fraction
 };
 
+/// The shapes of created particles: spheres, or superquadrics whose exponents and aspect ratios
+/// are each fixed or drawn per particle (any SizeDistribution kind). A superquadric is scaled
+/// so that its volume is that of the sphere of the drawn diameter (volume-equivalent size).
+class ShapeDistribution {
+  public:
+    /// Reads {type: sphere|superquadric, exponent | exponentAxial + exponentRadial,
+    /// aspectRatioB, aspectRatioC, orientation}; each number may be a distribution block.
+    static ShapeDistribution read(const Dict& d);
+    bool spheres() const { return !superquadric_; }
+    /// The shape of a particle of volume-equivalent diameter d.
+    Superquadric sample(double d, std::mt19937_64& rng) const;
+    /// Its orientation: uniformly random, or the fixed one given.
+    Quat orientation(std::mt19937_64& rng) const;
+
+  private:
+    bool superquadric_ = false;
+    bool twoExponents_ = false;
+    SizeDistribution n1_ = SizeDistribution::fixed(2.0), n2_ = SizeDistribution::fixed(2.0);
+    SizeDistribution b_ = SizeDistribution::fixed(1.0), c_ = SizeDistribution::fixed(1.0);
+    bool randomOrientation_ = true;
+    Quat fixed_ = Quat::Identity();
+};
+
 /// A region particles are created in.
 class Region {
   public:
@@ -52,6 +75,7 @@ class Region {
 struct FillRequest {
     Region region = Region::box(Vec3::Zero(), Vec3::Ones());
     SizeDistribution sizes = SizeDistribution::fixed(1.0);
+    ShapeDistribution shapes; ///< spheres unless set
     int material = 0;
     double density = 1.0;
     double packing = 0.0; ///< target solid fraction (used when count == 0)

@@ -1,6 +1,7 @@
 #include "functions/FunctionObject.hpp"
 
 #include "core/Error.hpp"
+#include "functions/HeapAngle.hpp"
 #include "io/AtomicFile.hpp"
 #include "io/Dict.hpp"
 #include "sim/Simulation.hpp"
@@ -67,6 +68,8 @@ const std::vector<std::pair<std::string, FunctionObjectFactory>>& functionObject
     static const std::vector<std::pair<std::string, FunctionObjectFactory>> table = {
         {"energy", [](const std::string& n,
                       const Dict& d) { return std::make_unique<EnergyFunction>(n, d); }},
+        {"heapAngle", [](const std::string& n,
+                         const Dict& d) { return std::make_unique<HeapAngleFunction>(n, d); }},
     };
     return table;
 }

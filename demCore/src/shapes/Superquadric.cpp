@@ -77,12 +77,24 @@ double betaFunction(double x, double y) {
     return std::exp(std::lgamma(x) + std::lgamma(y) - std::lgamma(x + y));
 }
 
+double superquadricVolume(const Superquadric& s) {
+    const double e1 = 2.0 / s.n1, e2 = 2.0 / s.n2;
+    return 2.0 * s.halfAxes.prod() * e1 * e2 * betaFunction(0.5 * e1 + 1.0, e1) *
+           betaFunction(0.5 * e2, 0.5 * e2);
+}
+
+Superquadric superquadricOfEquivalentDiameter(double d, double bOverA, double cOverA, double n1,
+                                              double n2) {
+    const Superquadric unit{Vec3(1.0, bOverA, cOverA), n1, n2};
+    const double a = std::cbrt(kPi / 6.0 * d * d * d / superquadricVolume(unit));
+    return {a * unit.halfAxes, n1, n2};
+}
+
 ShapeProperties shapeProperties(const Superquadric& s) {
     const double a = s.halfAxes.x(), b = s.halfAxes.y(), c = s.halfAxes.z();
     const double e1 = 2.0 / s.n1, e2 = 2.0 / s.n2;
     ShapeProperties p;
-    p.volume = 2.0 * a * b * c * e1 * e2 * betaFunction(0.5 * e1 + 1.0, e1) *
-               betaFunction(0.5 * e2, 0.5 * e2);
+    p.volume = superquadricVolume(s);
     // second moments per unit density: int x^2 dV = k a^2 Bxy, int z^2 dV = k c^2 Bz
     const double k = 0.5 * a * b * c * e1 * e2;
     const double bxy = betaFunction(1.5 * e2, 0.5 * e2) * betaFunction(0.5 * e1, 2.0 * e1 + 1.0);

@@ -53,6 +53,14 @@ struct ShapeProperties {
 /// section 2.5); bounding radius by maximising |x| over the surface.
 ShapeProperties shapeProperties(const Superquadric& s);
 
+/// Exact volume alone (cheap: shapeProperties also searches the bounding radius).
+double superquadricVolume(const Superquadric& s);
+
+/// The shape of exponents n1, n2 and aspect ratios b/a, c/a scaled to the volume of a sphere
+/// of diameter d (how particle creation sizes shapes from a size distribution).
+Superquadric superquadricOfEquivalentDiameter(double d, double bOverA, double cOverA, double n1,
+                                              double n2);
+
 /// Euler's beta function B(x, y) = Gamma(x) Gamma(y) / Gamma(x + y), x, y > 0.
 double betaFunction(double x, double y);
 

@@ -20,22 +20,23 @@ DualNorm2 dualNorm2(double q, double u, double v, double cap) {
     DualNorm2 r;
     const double top = std::max(u, v);
     if (top <= 0.0) return r;
-    if (q == 2.0) {
-        r.value = std::hypot(u, v);
-    } else {
-        // scaled by the larger so that the powers neither overflow nor underflow
-        const double pu = std::pow(u / top, q), pv = std::pow(v / top, q);
-        r.value = top * std::pow(pu + pv, 1.0 / q);
-    }
-    const double ru = u / r.value, rv = v / r.value;
     double t[2];
     if (q == 2.0) {
-        r.g[0] = ru, r.g[1] = rv;
+        r.value = std::hypot(u, v);
+        r.g[0] = u / r.value, r.g[1] = v / r.value;
         t[0] = t[1] = 1.0;
     } else {
-        r.g[0] = std::pow(ru, q - 1.0), r.g[1] = std::pow(rv, q - 1.0);
-        t[0] = ru > 0.0 ? std::min(r.g[0] / ru, cap) : cap;
-        t[1] = rv > 0.0 ? std::min(r.g[1] / rv, cap) : cap;
+        // scaled by the larger so that the powers neither overflow nor underflow. The gradient
+        // needs no further power: ru^(q-1) = pu N / (u (pu + pv)) with pu = (u/top)^q.
+        const double pu = std::pow(u / top, q), pv = std::pow(v / top, q);
+        const double sum = pu + pv;
+        r.value = top * std::pow(sum, 1.0 / q);
+        const double k = r.value / sum;
+        r.g[0] = u > 0.0 ? pu * k / u : 0.0;
+        r.g[1] = v > 0.0 ? pv * k / v : 0.0;
+        // ru^(q-2) = g / ru
+        t[0] = u > 0.0 ? std::min(r.g[0] * r.value / u, cap) : cap;
+        t[1] = v > 0.0 ? std::min(r.g[1] * r.value / v, cap) : cap;
     }
     const double k = (q - 1.0) / r.value;
     r.H[0][0] = k * (t[0] - r.g[0] * r.g[0]);
@@ -46,19 +47,66 @@ DualNorm2 dualNorm2(double q, double u, double v, double cap) {
 
 } // namespace
 
+namespace {
+
+/// Puts the signs of z back and scales by the half-axes: point = D S g, hessian = D S H S D.
+SupportValue assemble(const Vec3& ax, const Vec3& z, double h, const double g[3],
+                      const double H[3][3]) {
+    SupportValue sv;
+    sv.h = h;
+    const double sign[3] = {z.x() < 0.0 ? -1.0 : 1.0, z.y() < 0.0 ? -1.0 : 1.0,
+                            z.z() < 0.0 ? -1.0 : 1.0};
+    for (int a = 0; a < 3; ++a) {
+        sv.point[a] = ax[a] * sign[a] * g[a];
+        for (int b = 0; b < 3; ++b)
+            sv.hessian(a, b) = ax[a] * ax[b] * sign[a] * sign[b] * H[a][b];
+    }
+    return sv;
+}
+
+/// One exponent (Cleary's form): h = ||w||_q of three components, four powers in all.
+SupportValue oneExponentSupport(const Vec3& ax, const Vec3& z, double q, double cap) {
+    const double w[3] = {std::abs(z.x()), std::abs(z.y()), std::abs(z.z())};
+    const double top = std::max({w[0], w[1], w[2]});
+    double g[3] = {0, 0, 0}, t[3] = {cap, cap, cap}, h = 0.0;
+    if (q == 2.0) {
+        h = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+        for (int a = 0; a < 3; ++a)
+            g[a] = w[a] / h, t[a] = 1.0;
+    } else {
+        double P[3], sum = 0.0;
+        for (int a = 0; a < 3; ++a)
+            sum += (P[a] = std::pow(w[a] / top, q));
+        h = top * std::pow(sum, 1.0 / q);
+        const double k = h / sum;
+        for (int a = 0; a < 3; ++a)
+            if (w[a] > 0.0) {
+                g[a] = P[a] * k / w[a];                   // (w/h)^(q-1)
+                t[a] = std::min(g[a] * h / w[a], cap);    // (w/h)^(q-2)
+            }
+    }
+    double H[3][3];
+    const double k = (q - 1.0) / h;
+    for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b)
+            H[a][b] = k * ((a == b ? t[a] : 0.0) - g[a] * g[b]);
+    return assemble(ax, z, h, g, H);
+}
+
+} // namespace
+
 SupportValue superquadricSupport(const Superquadric& s, const Vec3& d) {
     const Vec3& ax = s.halfAxes;
     const double q1 = s.n1 / (s.n1 - 1.0), q2 = s.n2 / (s.n2 - 1.0);
     // everything is worked out on w = |z| and the signs put back at the end
     const Vec3 z = ax.cwiseProduct(d);
-    const double w[3] = {std::abs(z.x()), std::abs(z.y()), std::abs(z.z())};
     const double cap = kFlatCurvatureRatio;
+    if (s.n1 == s.n2) return oneExponentSupport(ax, z, q1, cap);
+    const double w[3] = {std::abs(z.x()), std::abs(z.y()), std::abs(z.z())};
 
     const DualNorm2 plane = dualNorm2(q2, w[0], w[1], cap);
     const DualNorm2 out = dualNorm2(q1, plane.value, w[2], cap);
 
-    SupportValue sv;
-    sv.h = out.value;
     double g[3] = {out.g[0] * plane.g[0], out.g[0] * plane.g[1], out.g[1]};
     // H_w = J^T H_out J + dh/drho H_plane, J = d(rho, w3)/dw = [[g_plane, 0], [0, 0, 1]]
     double H[3][3];
@@ -82,14 +130,7 @@ SupportValue superquadricSupport(const Superquadric& s, const Vec3& d) {
         H[0][0] += flat;
         H[1][1] += flat;
     }
-    const double sign[3] = {z.x() < 0.0 ? -1.0 : 1.0, z.y() < 0.0 ? -1.0 : 1.0,
-                            z.z() < 0.0 ? -1.0 : 1.0};
-    for (int a = 0; a < 3; ++a) {
-        sv.point[a] = ax[a] * sign[a] * g[a];
-        for (int b = 0; b < 3; ++b)
-            sv.hessian(a, b) = ax[a] * ax[b] * sign[a] * sign[b] * H[a][b];
-    }
-    return sv;
+    return assemble(ax, z, out.value, g, H);
 }
 
 SupportValue sphereSupport(double r, const Vec3& d) {

@@ -140,6 +140,7 @@ void readParticles(const Dict& root, Simulation& sim, const fs::path& caseDir) {
             req.density = rho;
             req.region = Region::read(f.sub("region"));
             req.sizes = SizeDistribution::read(f.sub("diameter"));
+            if (f.has("shape")) req.shapes = ShapeDistribution::read(f.sub("shape"));
             f.requireOneOf({"packing", "count"},
                            "give exactly one of 'packing' (solid fraction) or 'count'");
             if (f.has("packing")) req.packing = f.getInRange("packing", 1e-9, 0.74);

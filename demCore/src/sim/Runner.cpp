@@ -66,6 +66,12 @@ int runCase(Case& c, const RunOptions& opt) {
     double overlapSum = extras.count("overlapSum") ? extras["overlapSum"] : 0.0;
     double overlapSteps = extras.count("overlapSteps") ? extras["overlapSteps"] : 0.0;
     double overlapMax = extras.count("overlapMax") ? extras["overlapMax"] : 0.0;
+    // narrow-phase counts of pairs with a non-sphere, over the whole run (restarts included)
+    const char* shapeKeys[4] = {"shapePairs", "shapeEvaluations", "shapeFallbacks",
+                                "shapeUnresolved"};
+    double shapeCount[4] = {0, 0, 0, 0};
+    for (int k = 0; k < 4; ++k)
+        if (extras.count(shapeKeys[k])) shapeCount[k] = extras[shapeKeys[k]];
 
     SnapshotWriter snaps(c.dir / "particles");
     snaps.start(opt.restart, sim.time());
@@ -107,6 +113,8 @@ int runCase(Case& c, const RunOptions& opt) {
         extras["overlapSum"] = overlapSum;
         extras["overlapSteps"] = overlapSteps;
         extras["overlapMax"] = overlapMax;
+        for (int k = 0; k < 4; ++k)
+            extras[shapeKeys[k]] = shapeCount[k];
         writeRestart(c.dir / "restart", sim, extras);
     };
 
@@ -118,6 +126,10 @@ int runCase(Case& c, const RunOptions& opt) {
             overlapSteps += 1;
             overlapMax = std::max(overlapMax, st.maxOverlap);
         }
+        shapeCount[0] += double(st.shapePairs);
+        shapeCount[1] += double(st.shapeEvaluations);
+        shapeCount[2] += double(st.shapeFallbacks);
+        shapeCount[3] += double(st.shapeUnresolved);
         for (auto& f : rc.functions)
             f->maybeExecute(sim);
         const double t = sim.time();
@@ -185,6 +197,10 @@ int runCase(Case& c, const RunOptions& opt) {
             << steps * sim.particles.size() / std::max(wallS, 1e-9) << " particle-steps/s)\n"
             << "  overlap      mean " << meanOverlapPct << " %, max " << 100 * overlapMax
             << " % of diameter\n";
+        if (shapeCount[0] > 0)
+            log << "  narrow phase " << shapeCount[0] << " pair-steps with a non-sphere, "
+                << shapeCount[1] / shapeCount[0] << " support evaluations each, "
+                << shapeCount[2] << " fell back, " << shapeCount[3] << " unresolved\n";
         const EnergyBudget e = sim.energy();
         log << "  energy       kinetic " << e.translational + e.rotational << " J";
         if (sim.trackEnergy)
@@ -195,6 +211,10 @@ int runCase(Case& c, const RunOptions& opt) {
     // Cleary's band is for the mean overlap of a flowing charge; a resting bed overlaps less,
     // so "too soft" is judged on the mean and "too stiff" only when even the largest overlap
     // stayed below the band.
+    if (shapeCount[3] > 0)
+        std::cerr << "Warning: " << shapeCount[3] << " superquadric pair contacts were not "
+                  << "resolved by the narrow phase (the best direction found was used); see "
+                     "docs/models/superquadricContact.md\n";
     const double maxOverlapPct = 100 * overlapMax;
     if (overlapSteps > 0 && (meanOverlapPct > 0.5 || maxOverlapPct < 0.1))
         std::cerr << "Warning: " << (meanOverlapPct > 0.5 ? "mean" : "maximum") << " overlap "

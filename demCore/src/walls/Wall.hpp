@@ -4,6 +4,7 @@
 #pragma once
 
 #include "particles/ParticleStore.hpp"
+#include "shapes/SupportFunction.hpp"
 #include "walls/Motion.hpp"
 
 #include <memory>
@@ -30,7 +31,7 @@ inline Vec3 deepestPoint(const ParticleStore& p, std::size_t i, const Vec3& n,
                          double margin = 0.0) {
     if (p.isSphere(i) || margin > 0.0) return p.x[i] - p.radius[i] * n;
     const Superquadric& s = p.shapes[static_cast<std::size_t>(p.shape[i])].geometry;
-    return p.x[i] + p.q[i] * s.support(p.q[i].conjugate() * Vec3(-n));
+    return p.x[i] + p.q[i] * superquadricSupport(s, p.q[i].conjugate() * Vec3(-n)).point;
 }
 
 /// The radius a flat wall contact reports as R*: the sphere's, or the volume-equivalent one.
