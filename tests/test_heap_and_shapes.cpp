@@ -26,7 +26,7 @@ std::vector<HeapGrain> triangularPile(double slopeDeg, double d, double halfWidt
     for (double x = -halfWidth; x <= halfWidth + 1e-12; x += d) {
         const double H = t * (halfWidth - std::abs(x));
         for (double z = 0.5 * d; z + 0.5 * d <= H + 0.5 * d; z += d)
-            g.push_back({x, z - 0.5 * d, z + 0.5 * d, v});
+            g.push_back({x, z - 0.5 * d, z + 0.5 * d, z, v});
     }
     return g;
 }
@@ -55,7 +55,7 @@ TEST(HeapAngle, PackingOfASimpleCubicBlockIsPiOverSix) {
     for (int i = 0; i < 20; ++i)
         for (int k = 0; k < 10; ++k)
             for (int j = 0; j < 3; ++j)
-                g.push_back({(i + 0.5) * d, k * d, (k + 1) * d, kPi / 6 * d * d * d});
+                g.push_back({(i + 0.5) * d, k * d, (k + 1) * d, (k + 0.5) * d, kPi / 6 * d * d * d});
     HeapSettings s;
     s.binWidth = d;
     const HeapProfile h = measureHeap(g, s, 3 * d);

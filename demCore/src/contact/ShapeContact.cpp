@@ -9,13 +9,13 @@ namespace dem {
 
 namespace {
 
-/// World-frame support of body b along the unit direction u.
-SupportValue worldSupport(const ContactBody& b, const Vec3& u) {
-    if (!b.shape) return sphereSupport(b.radius, u);
-    SupportValue s = superquadricSupport(*b.shape, b.rotation.transpose() * u);
-    s.point = b.rotation * s.point;
-    s.hessian = b.rotation * s.hessian * b.rotation.transpose();
-    return s;
+double square(double x) { return x * x; }
+
+/// Two unit vectors completing u to a right-handed orthonormal frame.
+void tangentBasis(const Vec3& u, Vec3& t1, Vec3& t2) {
+    const Vec3 a = std::abs(u.x()) < 0.6 ? Vec3::UnitX() : Vec3::UnitY();
+    t1 = (a - a.dot(u) * u).normalized();
+    t2 = u.cross(t1);
 }
 
 /// g at one direction, with what the steps need.
@@ -23,14 +23,27 @@ struct Trial {
     Vec3 u;
     double g;
     Vec3 pi, pj; ///< support points relative to the centres
-    Mat3 hess;   ///< H_i(u) + H_j(-u)
+    Vec3 t1, t2; ///< tangent basis at u
+    double h11, h12, h22; ///< t_a . (H_i(u) + H_j(-u)) t_b
 };
 
-/// Two unit vectors completing u to a right-handed orthonormal frame.
-void tangentBasis(const Vec3& u, Vec3& t1, Vec3& t2) {
-    const Vec3 a = std::abs(u.x()) < 0.6 ? Vec3::UnitX() : Vec3::UnitY();
-    t1 = (a - a.dot(u) * u).normalized();
-    t2 = u.cross(t1);
+/// Adds body b's support along the unit direction dir (world) to the trial: its value is
+/// returned, its point stored in p, its curvature added in the tangent basis. The curvature is
+/// formed in the body frame (the basis turned into it), which costs less than turning the
+/// tensor into the world.
+double addSupport(const ContactBody& b, const Vec3& dir, Vec3& p, Trial& t) {
+    if (!b.shape) {
+        p = b.radius * dir;
+        t.h11 += b.radius, t.h22 += b.radius; // r (I - d d^T) on unit tangents
+        return b.radius;
+    }
+    const Mat3& R = b.rotation;
+    const SupportValue s = superquadricSupport(*b.shape, R.transpose() * dir);
+    p = R * s.point;
+    const Vec3 a1 = R.transpose() * t.t1, a2 = R.transpose() * t.t2;
+    const Vec3 Ha1 = s.hessian * a1;
+    t.h11 += a1.dot(Ha1), t.h12 += a2.dot(Ha1), t.h22 += a2.dot(s.hessian * a2);
+    return s.h;
 }
 
 class Search {
@@ -40,9 +53,11 @@ class Search {
 
     Trial eval(const Vec3& u) {
         ++evaluations;
-        const SupportValue si = worldSupport(bi_, u);
-        const SupportValue sj = worldSupport(bj_, -u);
-        Trial t{u, si.h + sj.h - d_.dot(u), si.point, sj.point, si.hessian + sj.hessian};
+        Trial t;
+        t.u = u;
+        t.h11 = t.h12 = t.h22 = 0.0;
+        tangentBasis(u, t.t1, t.t2);
+        t.g = addSupport(bi_, u, t.pi, t) + addSupport(bj_, -u, t.pj, t) - d_.dot(u);
         if (t.g < best.g) best = t;
         return t;
     }
@@ -52,13 +67,12 @@ class Search {
         Trial cur = eval(u);
         for (int it = 0; it < set_.maxIterations; ++it) {
             if (cur.g < 0.0) return separated = true;
-            Vec3 t1, t2;
-            tangentBasis(cur.u, t1, t2);
+            const Vec3& t1 = cur.t1;
+            const Vec3& t2 = cur.t2;
             const Vec3 r = cur.pi - cur.pj - d_; // gradient of g in R^3
             const double g1 = t1.dot(r), g2 = t2.dot(r);
-            if (std::hypot(g1, g2) <= set_.tolerance * size_) return true;
-            const Vec3 Ht1 = cur.hess * t1, Ht2 = cur.hess * t2;
-            const double a = t1.dot(Ht1) - cur.g, b = t1.dot(Ht2), c = t2.dot(Ht2) - cur.g;
+            if (g1 * g1 + g2 * g2 <= square(set_.tolerance * size_)) return true;
+            const double a = cur.h11 - cur.g, b = cur.h12, c = cur.h22 - cur.g;
             const double det = a * c - b * b;
             double x1, x2;
             if (a > 0.0 && c > 0.0 && det > 0.0) {
@@ -103,7 +117,8 @@ class Search {
 
     bool separated = false;
     int evaluations = 0;
-    Trial best{Vec3::UnitZ(), HUGE_VAL, Vec3::Zero(), Vec3::Zero(), Mat3::Zero()};
+    Trial best{Vec3::UnitZ(), HUGE_VAL, Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero(),
+               0.0, 0.0, 0.0};
 
   private:
     Vec3 tangentialGradient(const Trial& t) const { return t.pi - t.pj - t.g * t.u - d_; }

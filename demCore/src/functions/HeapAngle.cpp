@@ -39,15 +39,17 @@ HeapProfile measureHeap(const std::vector<HeapGrain>& grains, const HeapSettings
     }
     lo -= 0.5 * s.binWidth; // the first grain mid-bin: lattice-like rows do not sit on bin edges
     const std::size_t nb = static_cast<std::size_t>((hi - lo) / s.binWidth) + 1;
-    std::vector<double> top(nb, floor), solid(nb, 0.0);
+    std::vector<double> top(nb, floor);
     auto binOf = [&](double a) {
         return std::min(nb - 1, static_cast<std::size_t>((a - lo) / s.binWidth));
     };
+    double meanDiameter = 0;
     for (const HeapGrain& g : grains) {
         const std::size_t b = binOf(g.along);
         top[b] = std::max(top[b], g.top);
-        solid[b] += g.volume;
+        meanDiameter += std::cbrt(6.0 * g.volume / kPi);
     }
+    meanDiameter /= double(grains.size());
     const std::size_t peak =
         static_cast<std::size_t>(std::max_element(top.begin(), top.end()) - top.begin());
     h.height = top[peak] - floor;
@@ -75,13 +77,17 @@ HeapProfile measureHeap(const std::vector<HeapGrain>& grains, const HeapSettings
         h.angle = ((h.binsLeft >= 2 ? h.angleLeft : 0.0) + (h.binsRight >= 2 ? h.angleRight : 0.0)) /
                   fitted;
 
-    // packing of the upper half: bins above half height
+    // packing inside the upper half: bins above half height, a grain diameter in from the
+    // floor and from the bin's top
+    auto inside = [&](std::size_t b) { return top[b] - floor >= 0.5 * h.height; };
     double vSolid = 0, vBulk = 0;
+    for (const HeapGrain& g : grains) {
+        const std::size_t b = binOf(g.along);
+        if (inside(b) && g.centre >= floor + meanDiameter && g.centre <= top[b] - meanDiameter)
+            vSolid += g.volume;
+    }
     for (std::size_t b = 0; b < nb; ++b)
-        if (top[b] - floor >= 0.5 * h.height) {
-            vSolid += solid[b];
-            vBulk += (top[b] - floor) * s.binWidth * depth;
-        }
+        if (inside(b)) vBulk += std::max(0.0, top[b] - floor - 2 * meanDiameter) * s.binWidth * depth;
     h.packing = vBulk > 0 ? vSolid / vBulk : 0.0;
     return h;
 }
@@ -102,7 +108,7 @@ std::vector<HeapGrain> heapGrains(const ParticleStore& p, int axis, double* dept
             side = superquadricSupport(e.geometry, Rt * Vec3::Unit(across)).h;
             volume = e.properties.volume;
         }
-        g[i] = {p.x[i][axis], p.x[i].z() - down, p.x[i].z() + up, volume};
+        g[i] = {p.x[i][axis], p.x[i].z() - down, p.x[i].z() + up, p.x[i].z(), volume};
         lo = std::min(lo, p.x[i][across] - side);
         hi = std::max(hi, p.x[i][across] + side);
     }

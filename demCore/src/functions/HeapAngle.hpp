@@ -4,9 +4,11 @@
 // highest particle top in it (the true top of a superquadric, from its support function), above
 // the lowest particle bottom (the floor). Each flank's angle is the least-squares slope of the
 // bin heights between two fractions of the heap height (default 20 % and 80 %), walked outward
-// from the peak; the angle of repose is the mean of the two. The packing fraction is the solid
-// volume of the particles in the bins higher than half the heap, over the bulk volume under their
-// top surface (bin width x depth x height). Vertical is +z.
+// from the peak; the angle of repose is the mean of the two. The packing fraction is measured
+// inside the heap, away from its surface and the floor: in the bins higher than half the heap,
+// between one mean grain diameter above the floor and one below the bin's top, it is the volume
+// of the grains whose centres lie there over the volume there (bin width x depth x height), an
+// estimator without bias for a uniform packing. Vertical is +z.
 #pragma once
 
 #include "core/Types.hpp"
@@ -23,6 +25,7 @@ struct HeapGrain {
     double along;  ///< coordinate along the measuring axis
     double bottom; ///< lowest and highest z of the particle
     double top;
+    double centre; ///< z of the centre
     double volume;
 };
 
@@ -37,7 +40,7 @@ struct HeapProfile {
     double height = 0.0;                   ///< peak above the floor, m
     double angleLeft = 0.0, angleRight = 0.0; ///< flank angles, degrees (0 if too few bins)
     double angle = 0.0;                    ///< mean of the flanks that could be fitted, degrees
-    double packing = 0.0;                  ///< solid fraction of the heap's upper half
+    double packing = 0.0;                  ///< solid fraction inside the heap's upper half
     int binsLeft = 0, binsRight = 0;       ///< bins in each flank's fit
 };
 

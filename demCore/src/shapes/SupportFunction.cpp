@@ -22,7 +22,7 @@ DualNorm2 dualNorm2(double q, double u, double v, double cap) {
     if (top <= 0.0) return r;
     double t[2];
     if (q == 2.0) {
-        r.value = std::hypot(u, v);
+        r.value = std::sqrt(u * u + v * v);
         r.g[0] = u / r.value, r.g[1] = v / r.value;
         t[0] = t[1] = 1.0;
     } else {
