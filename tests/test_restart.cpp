@@ -13,7 +13,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string caseText(double endTime) {
+/// shape: empty for spheres, else a fill.shape block in flow style (a mixed bed: the spheres
+/// stay and 60 such grains are added)
+std::string caseText(double endTime, const std::string& shape = "") {
     std::ostringstream s;
     s << R"(time: {endTime: )" << endTime << R"(, timeStep: 2.0e-5}
 materials:
@@ -26,7 +28,13 @@ particles:
       diameter: {distribution: uniform, min: 0.0025, max: 0.0035}
       count: 250
       velocity: [0.1, 0, -0.2]
-walls:
+)" << (shape.empty() ? "" : R"(  - material: grain
+    fill:
+      region: {type: cylinder, base: [0, 0, 0.002], axis: [0, 0, 1], radius: 0.025, length: 0.016}
+      diameter: {distribution: uniform, min: 0.003, max: 0.004}
+      count: 60
+      seed: 9
+      shape: )" + shape + "\n") << R"(walls:
   - {name: drum, type: cylinder, material: steel, base: [0, 0, 0], axis: [0, 0, 1],
      radius: 0.03, length: 0.02, motion: {type: rotation, rpm: 60}}
 interactions:
@@ -45,8 +53,8 @@ functions:
     return s.str();
 }
 
-void writeCase(const fs::path& dir, double endTime) {
-    std::ofstream(dir / "dem.yaml") << caseText(endTime);
+void writeCase(const fs::path& dir, double endTime, const std::string& shape = "") {
+    std::ofstream(dir / "dem.yaml") << caseText(endTime, shape);
 }
 
 int run(const fs::path& dir, const std::string& extra = "") {
@@ -80,15 +88,23 @@ fs::path lastSnapshot(const fs::path& dir) {
 
 } // namespace
 
+namespace {
+
+/// Runs the case to 0.08 s at once (in a) and in two halves with a restart (in b).
+void splitAndContinuousRuns(const fs::path& a, const fs::path& b, const std::string& shape) {
+    writeCase(a, 0.08, shape);
+    ASSERT_EQ(run(a), 0);
+    writeCase(b, 0.04, shape);
+    ASSERT_EQ(run(b), 0);
+    writeCase(b, 0.08, shape);
+    ASSERT_EQ(run(b, "-restart"), 0);
+}
+
+} // namespace
+
 TEST(Restart, SplitRunIsBitIdenticalToContinuousRun) {
     const fs::path a = demtest::freshDir("restart_a"), b = demtest::freshDir("restart_b");
-    writeCase(a, 0.08);
-    ASSERT_EQ(run(a), 0);
-
-    writeCase(b, 0.04);
-    ASSERT_EQ(run(b), 0);
-    writeCase(b, 0.08);
-    ASSERT_EQ(run(b, "-restart"), 0);
+    splitAndContinuousRuns(a, b, "");
 
     const fs::path fa = lastSnapshot(a), fb = lastSnapshot(b);
     ASSERT_EQ(fa.filename(), fb.filename()) << "runs ended at different steps";
@@ -104,6 +120,26 @@ TEST(Restart, SplitRunIsBitIdenticalToContinuousRun) {
     std::ifstream log(a / "log.run");
     std::string all((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
     EXPECT_NE(all.find("contacts"), std::string::npos);
+}
+
+TEST(Restart, SuperquadricsContinueBitForBit) {
+    // the narrow phase's warm starts (the pairs' last normals) travel in the restart: without
+    // them the restarted run converges to the same contacts only to the tolerance
+    const fs::path a = demtest::freshDir("restart_sq_a"), b = demtest::freshDir("restart_sq_b");
+    splitAndContinuousRuns(a, b,
+                           "{type: superquadric, exponent: {distribution: uniform, min: 2, max: "
+                           "6}, aspectRatioB: 0.7, aspectRatioC: 0.6}");
+    const fs::path fa = lastSnapshot(a), fb = lastSnapshot(b);
+    ASSERT_EQ(fa.filename(), fb.filename());
+    for (const char* field : {"position", "velocity", "angularVelocity", "orientation", "force",
+                              "halfAxes", "exponents"}) {
+        const auto da = readDataset(fa, field), db = readDataset(fb, field);
+        ASSERT_FALSE(da.empty());
+        EXPECT_TRUE(da == db) << field << " differs after restart";
+    }
+    const std::string log = demtest::readText(a / "log.run");
+    EXPECT_NE(log.find("narrow phase"), std::string::npos) << "superquadric pairs met";
+    EXPECT_NE(log.find(", 0 unresolved"), std::string::npos) << log;
 }
 
 TEST(Restart, MissingRestartIsAClearError) {

@@ -126,6 +126,7 @@ struct WallRecord {
 struct ContactRecordIO {
     ParticleId a, b;
     double spring[3];
+    double hint[3]; ///< narrow phase's last direction (zero for sphere pairs)
 };
 
 } // namespace
@@ -208,9 +209,9 @@ void writeRestartData(const fs::path& file, const Simulation& sim, const Restart
     o.vec(nl.referencePositions());
     std::vector<ContactRecordIO> contacts;
     for (const SavedContact& c : nl.saveContacts(p)) {
-        ContactRecordIO r{c.a, c.b, {}};
+        ContactRecordIO r{c.a, c.b, {}, {}};
         for (int k = 0; k < 3; ++k)
-            r.spring[k] = c.history.tangentialSpring[k];
+            r.spring[k] = c.history.tangentialSpring[k], r.hint[k] = c.hint[k];
         contacts.push_back(r);
     }
     o.vec(contacts);
@@ -298,7 +299,7 @@ void readRestart(const fs::path& file, Simulation& sim, RestartExtras& extras) {
     sim.neighbourList().buildFrom(sim.particles, xRef, skin);
     std::vector<SavedContact> saved;
     for (const auto& c : contacts) {
-        SavedContact s{c.a, c.b, {}};
+        SavedContact s{c.a, c.b, {}, Vec3(c.hint[0], c.hint[1], c.hint[2])};
         s.history.tangentialSpring = Vec3(c.spring[0], c.spring[1], c.spring[2]);
         saved.push_back(s);
     }

@@ -237,21 +237,26 @@ bool NeighbourList::needsRebuild(const ParticleStore& p) const {
 
 std::vector<SavedContact> NeighbourList::saveContacts(const ParticleStore& p) const {
     std::vector<SavedContact> out;
+    const bool hints = hint_.size() == history_.size();
     for (std::size_t i = 0; i + 1 < offset_.size(); ++i)
-        for (std::uint32_t k = offset_[i]; k < offset_[i + 1]; ++k)
-            if (history_[k].carriesState()) {
-                const PairKey key = makeKey(p.id[i], p.id[neighbour_[k]]);
-                out.push_back({key.a, key.b, oriented(history_[k], p.id[i], p.id[neighbour_[k]])});
-            }
+        for (std::uint32_t k = offset_[i]; k < offset_[i + 1]; ++k) {
+            const bool hinted = hints && !(hint_[k].array() == 0.0).all();
+            if (!history_[k].carriesState() && !hinted) continue;
+            const ParticleId a = p.id[i], b = p.id[neighbour_[k]];
+            const PairKey key = makeKey(a, b);
+            const Vec3 h = hinted ? Vec3(a < b ? hint_[k] : Vec3(-hint_[k])) : Vec3::Zero();
+            out.push_back({key.a, key.b, oriented(history_[k], a, b), h});
+        }
     return out;
 }
 
 void NeighbourList::restoreContacts(const ParticleStore& p,
                                     const std::vector<SavedContact>& saved) {
-    std::vector<std::pair<PairKey, ContactHistory>> byKey;
+    std::vector<std::pair<PairKey, const SavedContact*>> byKey;
     byKey.reserve(saved.size());
     for (const SavedContact& c : saved)
-        byKey.push_back({makeKey(c.a, c.b), c.history});
+        byKey.push_back({makeKey(c.a, c.b), &c});
+    const bool hints = hint_.size() == history_.size();
     std::sort(byKey.begin(), byKey.end(),
               [](const auto& x, const auto& y) { return x.first < y.first; });
     for (std::size_t i = 0; i + 1 < offset_.size(); ++i)
@@ -260,9 +265,12 @@ void NeighbourList::restoreContacts(const ParticleStore& p,
             const auto it =
                 std::lower_bound(byKey.begin(), byKey.end(), key,
                                  [](const auto& x, const PairKey& y) { return x.first < y; });
-            history_[k] = it != byKey.end() && !(key < it->first)
-                              ? oriented(it->second, p.id[i], p.id[neighbour_[k]])
-                              : ContactHistory{};
+            const bool found = it != byKey.end() && !(key < it->first);
+            const ParticleId a = p.id[i], b = p.id[neighbour_[k]];
+            history_[k] = found ? oriented(it->second->history, a, b) : ContactHistory{};
+            if (hints)
+                hint_[k] = !found ? Vec3::Zero()
+                                  : a < b ? it->second->hint : Vec3(-it->second->hint);
         }
 }
 

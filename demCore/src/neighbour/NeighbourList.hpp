@@ -22,6 +22,7 @@ namespace dem {
 struct SavedContact {
     ParticleId a, b; ///< a < b; the history is a's relative to b
     ContactHistory history;
+    Vec3 hint = Vec3::Zero(); ///< narrow-phase direction, from a into b (zero: none)
 };
 
 class NeighbourList {
@@ -45,13 +46,13 @@ class NeighbourList {
     std::vector<ContactHistory>& history() { return history_; }
     /// Per pair, the last contact direction found by the narrow phase (unit, from the row's
     /// particle into the other; zero: none yet), the warm start of the next step. Empty unless
-    /// some particle is not a sphere. Carried across rebuilds with the history; not saved in
-    /// restarts (a restarted run starts from the centre lines and converges to the same normals).
+    /// some particle is not a sphere. Carried across rebuilds and restarts with the history, so
+    /// a restarted run continues bit for bit.
     std::vector<Vec3>& contactHints() { return hint_; }
     const std::vector<Vec3>& referencePositions() const { return xRef_; }
     double skin() const { return skin_; }
 
-    /// Histories of touching pairs, by id (for restarts).
+    /// Histories of touching pairs and narrow-phase directions, by id (for restarts).
     std::vector<SavedContact> saveContacts(const ParticleStore& p) const;
     /// Puts saved histories back onto the current pairs.
     void restoreContacts(const ParticleStore& p, const std::vector<SavedContact>& saved);
