@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <iostream>
 
 using namespace dem;
@@ -109,11 +110,23 @@ TEST(SuperquadricMotion, TimeStepAllowsForOffCentreImpacts) {
     const double mEff = collisionMass(p, 0);
     EXPECT_LT(mEff, p.mass[0]);
     EXPECT_GT(mEff, 0.0);
-    // the worst real blow: along the body axis with the smallest moment, at the surface point
-    // farthest from the centre, perpendicular to its arm; the bound must not exceed it
+    // against blows at 2e5 random surface points along their normals: never heavier than the
+    // lightest of them (a safe step), and within 2 % of it (not needlessly small)
     const Vec3 I = p.principalInertia(0);
-    const double worst = 1.0 / (p.invMass[0] + std::pow(p.radius[0], 2) / I.minCoeff());
-    EXPECT_NEAR(mEff, worst, 1e-12 * worst);
+    const Superquadric& shape = p.shapes[0].geometry;
+    std::mt19937_64 rng(8);
+    std::normal_distribution<double> nd(0.0, 1.0);
+    double lightest = p.mass[0];
+    for (int k = 0; k < 200000; ++k) {
+        const Vec3 n = Vec3(nd(rng), nd(rng), nd(rng)).normalized();
+        const Vec3 lever = shape.support(n).cross(n);
+        lightest = std::min(lightest, 1.0 / (p.invMass[0] + lever.cwiseProduct(lever).dot(
+                                                                I.cwiseInverse())));
+    }
+    EXPECT_LE(mEff, lightest);
+    EXPECT_GT(mEff, 0.98 * lightest);
+    // and above the crude bound |x cross n| <= bounding radius, I >= its smallest moment
+    EXPECT_GT(mEff, 1.0 / (p.invMass[0] + std::pow(p.radius[0], 2) / I.minCoeff()));
     // the time step uses it for grain-grain (m* = mEff / 2) and grain-wall (m* = mEff) pairs
     const double R = p.radius[0];
     const double want = std::min(s->law(0, 0)->collisionTime(0.5 * mEff, 0.5 * R, 1.0),
@@ -124,8 +137,9 @@ TEST(SuperquadricMotion, TimeStepAllowsForOffCentreImpacts) {
 
 TEST(SuperquadricMotion, DampedBouncesCloseTheEnergyBooks) {
     // dissipation booked per contact (normal and tangential dashpots, friction) plus what is left
-    // equals what it started with, for an asymmetric body rocking to rest
-    auto s = grainOverFloor(0.6, 0.4, tilted(0.7, Vec3(0.3, 1, 0.2)), Vec3(0, 0, 0.006), 100, true);
+    // equals what it started with, for an asymmetric body rocking to rest. Closure is first
+    // order in dt here (measured 1.4e-3 at t_c/150 of the shape's shortest collision).
+    auto s = grainOverFloor(0.6, 0.4, tilted(0.7, Vec3(0.3, 1, 0.2)), Vec3(0, 0, 0.006), 150, true);
     s->trackEnergy = true;
     s->initialise();
     const double E0 = s->energy().total();

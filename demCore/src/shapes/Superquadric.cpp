@@ -123,6 +123,31 @@ ShapeProperties shapeProperties(const Superquadric& s) {
     }
     // a bound must not fall short: the search converges from below, so add a sliver
     p.boundingRadius = std::sqrt(bestR2) * (1.0 + 1e-9);
+
+    // Largest turning compliance of a blow: over the surface, (x cross n) . J^-1 (x cross n)
+    // with n the normal at x. Searched over normals (x is then the support point), in the
+    // first octant (the quadratic form is even in every component), grid and zooms as above;
+    // 1 % added because the support point moves fast near flat faces, between grid points.
+    double best = 0.0;
+    double bestA = 0.0, bestB = 0.0;
+    lo1 = 0.0, hi1 = 0.5 * kPi, lo2 = 0.0, hi2 = 0.5 * kPi;
+    const Vec3 invJ = p.principalInertia.cwiseInverse();
+    for (int zoom = 0; zoom < 6; ++zoom) {
+        for (int i = 0; i <= kGrid; ++i)
+            for (int j = 0; j <= kGrid; ++j) {
+                const double eta = lo1 + (hi1 - lo1) * i / kGrid;
+                const double omega = lo2 + (hi2 - lo2) * j / kGrid;
+                const Vec3 n(std::cos(eta) * std::cos(omega), std::cos(eta) * std::sin(omega),
+                             std::sin(eta));
+                const Vec3 lever = s.support(n).cross(n);
+                const double c = lever.cwiseProduct(lever).dot(invJ);
+                if (c > best) best = c, bestA = eta, bestB = omega;
+            }
+        const double w1 = 2.0 * (hi1 - lo1) / kGrid, w2 = 2.0 * (hi2 - lo2) / kGrid;
+        lo1 = std::max(0.0, bestA - w1), hi1 = std::min(0.5 * kPi, bestA + w1);
+        lo2 = std::max(0.0, bestB - w2), hi2 = std::min(0.5 * kPi, bestB + w2);
+    }
+    p.turningCompliance = 1.01 * best;
     return p;
 }
 

@@ -47,6 +47,10 @@ struct ShapeProperties {
     Vec3 principalInertia;           ///< about the body axes, per unit density (m^5)
     double boundingRadius = 0.0;     ///< of the smallest centred sphere that holds it, m
     double equivalentDiameter = 0.0; ///< of the sphere of the same volume, m
+    /// Largest (x cross n) . J^-1 (x cross n) over surface points x with normal n, J the
+    /// principal inertia per unit density (m^-3). A blow along n at x meets the effective mass
+    /// 1 / (1/m + |x cross n|^2_{I^-1}); the lightest over the surface is m / (1 + V c).
+    double turningCompliance = 0.0;
 };
 
 /// Exact volume and principal moments from the beta-function formulas (Jaklic et al. 2000,

@@ -28,9 +28,10 @@ DualNorm2 dualNorm2(double q, double u, double v, double cap) {
     } else {
         // scaled by the larger so that the powers neither overflow nor underflow. The gradient
         // needs no further power: ru^(q-1) = pu N / (u (pu + pv)) with pu = (u/top)^q.
-        const double pu = std::pow(u / top, q), pv = std::pow(v / top, q);
+        const double pu = u > 0.0 ? std::exp2(q * std::log2(u / top)) : 0.0;
+        const double pv = v > 0.0 ? std::exp2(q * std::log2(v / top)) : 0.0;
         const double sum = pu + pv;
-        r.value = top * std::pow(sum, 1.0 / q);
+        r.value = top * std::exp2(std::log2(sum) / q);
         const double k = r.value / sum;
         r.g[0] = u > 0.0 ? pu * k / u : 0.0;
         r.g[1] = v > 0.0 ? pv * k / v : 0.0;
@@ -74,10 +75,11 @@ SupportValue oneExponentSupport(const Vec3& ax, const Vec3& z, double q, double 
         for (int a = 0; a < 3; ++a)
             g[a] = w[a] / h, t[a] = 1.0;
     } else {
+        // powers as exp2(q log2 x): cheaper than pow, and as accurate for x in (0, 1]
         double P[3], sum = 0.0;
         for (int a = 0; a < 3; ++a)
-            sum += (P[a] = std::pow(w[a] / top, q));
-        h = top * std::pow(sum, 1.0 / q);
+            sum += (P[a] = w[a] > 0.0 ? std::exp2(q * std::log2(w[a] / top)) : 0.0);
+        h = top * std::exp2(std::log2(sum) / q);
         const double k = h / sum;
         for (int a = 0; a < 3; ++a)
             if (w[a] > 0.0) {

@@ -62,6 +62,13 @@ int runCase(Case& c, const RunOptions& opt) {
                 fs::remove(e.path());
         }
         sim.initialise();
+        // creation keeps particles apart but does not look at walls: a fill region that leaves
+        // the walls starts grains deep inside them, and the run explodes
+        const ContactStats& s0 = sim.contactStats();
+        if (s0.maxOverlap > 0.05)
+            std::cerr << "Warning: at the start " << s0.contacts << " contacts overlap by up to "
+                      << 100 * s0.maxOverlap << " % of a diameter (" << s0.wallContacts
+                      << " with walls): keep fill regions inside the walls\n";
     }
     double overlapSum = extras.count("overlapSum") ? extras["overlapSum"] : 0.0;
     double overlapSteps = extras.count("overlapSteps") ? extras["overlapSteps"] : 0.0;

@@ -34,13 +34,12 @@ int Simulation::materialIndex(const std::string& name) const {
 }
 
 double collisionMass(const ParticleStore& p, std::size_t i) {
-    // A blow at surface point r (from the centre) along n meets the inertia
-    // 1 / (1/m + |r x n|^2 / I): a sphere's centre line gives m; a non-spherical body hit off its
-    // centre line yields more. Bounded below with |r x n| <= bounding radius, I >= the smallest
-    // principal moment.
+    // A blow at surface point x (from the centre) along the normal n there meets the inertia
+    // 1 / (1/m + (x cross n) . I^-1 (x cross n)): m for a sphere, less for a body hit off its
+    // centre line. The shape's largest such compliance is searched once per shape.
     if (p.isSphere(i)) return p.mass[i];
-    const double R = p.radius[i];
-    return 1.0 / (p.invMass[i] + R * R / p.principalInertia(i).minCoeff());
+    const ShapeProperties& sp = p.shapes[static_cast<std::size_t>(p.shape[i])].properties;
+    return p.mass[i] / (1.0 + sp.volume * sp.turningCompliance);
 }
 
 double Simulation::minCollisionTime(double impactSpeed) const {
