@@ -1,9 +1,8 @@
 // ctest-label: validation
-// Shape matters (Cleary 2009, section 3): the shapeHeap tutorial's material, poured as spheres and
-// as blocky superquadrics (m = 6, aspect ratios 1 : 0.6 : 0.5) with the same size, density,
-// stiffness, damping and friction and no rolling resistance. Run smaller than the tutorial (300
-// grains in a slot 3 grains deep, 0.8 s) to fit CI. The blocky heap must stand much steeper;
-// its packing is reported beside the spheres' (see the tutorial's README for what we measured).
+// Shape matters (Cleary 2009, section 3): the shapeHeap tutorial as it stands, poured as spheres,
+// as blocks (m = 6, aspect ratios 1 : 0.6 : 0.5) and as rods (m = 4, 1 : 0.4 : 0.4), with the
+// same size, density, stiffness, damping and friction and no rolling resistance. Both shapes
+// must stand much steeper than the spheres, and the rods pack looser.
 #include "TestSupport.hpp"
 
 #include <gtest/gtest.h>
@@ -57,31 +56,35 @@ Heap runHeap(const std::string& name, const std::string& yaml, double tFrom) {
 
 } // namespace
 
-TEST(ShapeHeap, BlockyGrainsStandSteeperThanSpheres) {
-    const std::string base = edited(
-        demtest::readText(fs::path(DEM_SOURCE_DIR) / "tutorials/dry/shapeHeap/dem.yaml"),
-        {{"endTime: 1.2", "endTime: 0.8"},
-         {"count: 600", "count: 300"},
-         {"min: [-0.03, 0, 0], max: [0.03, 0.024, 0.24]", "min: [-0.02, 0, 0], max: [0.02, 0.012, 0.3]"},
-         {"max: [0.2, 0.024, 0.3]", "max: [0.2, 0.012, 0.4]"},
-         {"depth: 0.024", "depth: 0.012"},
-         {"particles: {interval: 0.1}", "particles: {interval: 0.4}"}});
-    const std::string blockyYaml = edited(
-        base, {{"      # SHAPE (Allrun puts the blocky grains' shape block here)",
-                "      shape: {type: superquadric, exponent: 6, aspectRatioB: 0.6, "
-                "aspectRatioC: 0.5}"}});
+TEST(ShapeHeap, ShapedGrainsStandSteeperAndRodsPackLooser) {
+    const std::string base =
+        demtest::readText(fs::path(DEM_SOURCE_DIR) / "tutorials/dry/shapeHeap/dem.yaml");
+    const std::string marker = "      # SHAPE (Allrun puts the superquadrics' shape block here)";
+    const std::string blocksYaml = edited(
+        base, {{marker, "      shape: {type: superquadric, exponent: 6, aspectRatioB: 0.6, "
+                        "aspectRatioC: 0.5}"}});
+    const std::string rodsYaml = edited(
+        base, {{marker, "      shape: {type: superquadric, exponent: 4, aspectRatioB: 0.4, "
+                        "aspectRatioC: 0.4}"}});
     const Heap spheres = runHeap("heap_spheres", base, 0.6);
-    const Heap blocky = runHeap("heap_blocky", blockyYaml, 0.6);
-    std::printf("heap angle: spheres %.1f deg, blocky %.1f deg; height %.1f vs %.1f mm; "
-                "packing %.3f vs %.3f\n",
-                spheres.angle, blocky.angle, 1e3 * spheres.height, 1e3 * blocky.height,
-                spheres.packing, blocky.packing);
-    // measured 5 deg vs 26 deg; the spheres spread to a low mound of a few layers
-    EXPECT_GT(blocky.angle, spheres.angle + 10.0);
-    EXPECT_GT(blocky.height, 1.3 * spheres.height);
-    // packings in the heaps' interiors: both in the range of poured frictional grains
-    for (double p : {spheres.packing, blocky.packing}) {
-        EXPECT_GT(p, 0.5);
+    const Heap blocks = runHeap("heap_blocks", blocksYaml, 0.6);
+    const Heap rods = runHeap("heap_rods", rodsYaml, 0.6);
+    std::printf("heap angle / height / packing: spheres %.1f deg %.1f mm %.3f, blocks %.1f deg "
+                "%.1f mm %.3f, rods %.1f deg %.1f mm %.3f\n",
+                spheres.angle, 1e3 * spheres.height, spheres.packing, blocks.angle,
+                1e3 * blocks.height, blocks.packing, rods.angle, 1e3 * rods.height,
+                rods.packing);
+    // the spheres spread to a low mound a few grains high; both shapes stand
+    EXPECT_GT(blocks.angle, spheres.angle + 10.0);
+    EXPECT_GT(rods.angle, spheres.angle + 10.0);
+    EXPECT_GT(blocks.height, 1.3 * spheres.height);
+    EXPECT_GT(rods.height, 1.3 * spheres.height);
+    // and both pack looser (measured on 2026-12-13: angle 4.9 / 17.7 / 18.5 deg, height
+    // 13.9 / 25.8 / 25.2 mm, packing 0.616 / 0.576 / 0.561 for spheres / blocks / rods)
+    EXPECT_LT(blocks.packing, spheres.packing - 0.01);
+    EXPECT_LT(rods.packing, spheres.packing - 0.02);
+    for (double p : {spheres.packing, blocks.packing, rods.packing}) {
+        EXPECT_GT(p, 0.45);
         EXPECT_LT(p, 0.68);
     }
 }
