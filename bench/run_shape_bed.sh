@@ -30,7 +30,7 @@ rm -rf "$probe" && mkdir -p "$probe"
 sed -e "s|@END_TIME@|1e-9|; s|timeStep: @DT@|stepsPerCollision: 20|; s|@N@|$N|" \
     -e "s|@LOG_INTERVAL@|1|; s|^@SHAPE@|      shape: $SHAPE|" "$HERE/dem/shape_bed.yaml.in" \
     > "$probe/dem.yaml"
-"$DEMRUN" "$probe" -threads 1 -quiet > "$probe/log" 2>&1 || { cat "$probe/log"; exit 1; }
+"$DEMRUN" "$probe" -threads 1 > "$probe/log" 2>&1 || { cat "$probe/log"; exit 1; }
 DT=$(awk '/^dt / {print $2}' "$probe/log")
 echo "time step $DT s (t_c/20 of the superquadric bed)"
 

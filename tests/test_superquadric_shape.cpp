@@ -172,3 +172,16 @@ TEST(SuperquadricShape, SupportOfAnEllipsoidIsClosedForm) {
     const Vec3 exact = a2.cwiseProduct(d) / std::sqrt(d.dot(a2.cwiseProduct(d)));
     EXPECT_NEAR((s.support(d) - exact).norm(), 0.0, 1e-15);
 }
+
+TEST(SuperquadricShape, ScaledPropertiesEqualThoseOfTheScaledShape) {
+    const Superquadric unit{Vec3(1.0, 0.6, 0.45), 7.0, 3.0};
+    const double f = 0.0021;
+    const ShapeProperties a = scaledProperties(shapeProperties(unit), f);
+    const ShapeProperties b = shapeProperties({f * unit.halfAxes, unit.n1, unit.n2});
+    EXPECT_NEAR(a.volume / b.volume, 1.0, 1e-12);
+    EXPECT_LT((a.principalInertia - b.principalInertia).norm(), 1e-12 * b.principalInertia.norm());
+    EXPECT_NEAR(a.boundingRadius / b.boundingRadius, 1.0, 1e-12);
+    EXPECT_NEAR(a.equivalentDiameter / b.equivalentDiameter, 1.0, 1e-12);
+    EXPECT_NEAR(a.turningCompliance / b.turningCompliance, 1.0, 1e-9);
+    EXPECT_GT(b.turningCompliance, 0.0);
+}

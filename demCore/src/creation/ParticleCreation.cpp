@@ -4,6 +4,8 @@
 #include "io/Dict.hpp"
 
 #include <algorithm>
+#include <array>
+#include <map>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -308,14 +310,26 @@ std::size_t fillRegion(ParticleStore& p, const FillRequest& req, std::mt19937_64
         double r; ///< radius for placement: the sphere's, or the shape's bounding radius
         double d;
         Superquadric shape;
+        ShapeProperties props;
     };
     std::vector<Grain> grains;
     grains.reserve(diam.size());
+    // a shape's properties take a surface search; grains of one form (exponents and aspect
+    // ratios) differ only in scale, so each form is searched once at unit size
+    std::map<std::array<double, 4>, ShapeProperties> unitForms;
     for (double d : diam) {
-        Grain g{0.5 * d, d, {}};
+        Grain g{0.5 * d, d, {}, {}};
         if (!req.shapes.spheres()) {
             g.shape = req.shapes.sample(d, rng);
-            g.r = shapeProperties(g.shape).boundingRadius;
+            const double a = g.shape.halfAxes.x();
+            const std::array<double, 4> form{g.shape.halfAxes.y() / a, g.shape.halfAxes.z() / a,
+                                             g.shape.n1, g.shape.n2};
+            auto it = unitForms.find(form);
+            if (it == unitForms.end())
+                it = unitForms.emplace(form, shapeProperties({g.shape.halfAxes / a, g.shape.n1,
+                                                              g.shape.n2})).first;
+            g.props = scaledProperties(it->second, a);
+            g.r = g.props.boundingRadius;
         }
         grains.push_back(g);
     }
@@ -336,7 +350,7 @@ std::size_t fillRegion(ParticleStore& p, const FillRequest& req, std::mt19937_64
             p.addSphere(p.nextId(), req.material, g.r, req.density, c, req.velocity);
         else
             p.addSuperquadric(p.nextId(), req.material, g.shape, req.density, c,
-                              req.shapes.orientation(rng), req.velocity);
+                              req.shapes.orientation(rng), req.velocity, Vec3::Zero(), &g.props);
         ++added;
     };
 

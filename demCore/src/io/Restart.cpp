@@ -126,7 +126,6 @@ struct WallRecord {
 struct ContactRecordIO {
     ParticleId a, b;
     double spring[3];
-    double hint[3]; ///< narrow phase's last direction (zero for sphere pairs)
 };
 
 } // namespace
@@ -208,13 +207,15 @@ void writeRestartData(const fs::path& file, const Simulation& sim, const Restart
     o.pod(nl.skin());
     o.vec(nl.referencePositions());
     std::vector<ContactRecordIO> contacts;
-    for (const SavedContact& c : nl.saveContacts(p)) {
-        ContactRecordIO r{c.a, c.b, {}, {}};
+    std::vector<Vec3> hints; // narrow-phase warm starts; empty when all particles are spheres
+    for (const SavedContact& c : nl.saveContacts(p, &hints)) {
+        ContactRecordIO r{c.a, c.b, {}};
         for (int k = 0; k < 3; ++k)
-            r.spring[k] = c.history.tangentialSpring[k], r.hint[k] = c.hint[k];
+            r.spring[k] = c.history.tangentialSpring[k];
         contacts.push_back(r);
     }
     o.vec(contacts);
+    o.vec(hints);
     std::vector<WallRecord> wr;
     for (const SavedWallContact& c : sim.wallContactList().saveContacts()) {
         WallRecord r{c.particle, c.wall, c.element, {}};
@@ -296,14 +297,15 @@ void readRestart(const fs::path& file, Simulation& sim, RestartExtras& extras) {
     const double skin = in.pod<double>();
     const auto xRef = in.vec<Vec3>();
     const auto contacts = in.vec<ContactRecordIO>();
+    const auto hints = in.vec<Vec3>();
     sim.neighbourList().buildFrom(sim.particles, xRef, skin);
     std::vector<SavedContact> saved;
     for (const auto& c : contacts) {
-        SavedContact s{c.a, c.b, {}, Vec3(c.hint[0], c.hint[1], c.hint[2])};
+        SavedContact s{c.a, c.b, {}};
         s.history.tangentialSpring = Vec3(c.spring[0], c.spring[1], c.spring[2]);
         saved.push_back(s);
     }
-    sim.neighbourList().restoreContacts(sim.particles, saved);
+    sim.neighbourList().restoreContacts(sim.particles, saved, hints);
 
     // wall contacts: candidates are found again below, once the walls are in place
     std::vector<SavedWallContact> wallSaved;

@@ -235,30 +235,33 @@ bool NeighbourList::needsRebuild(const ParticleStore& p) const {
     return false;
 }
 
-std::vector<SavedContact> NeighbourList::saveContacts(const ParticleStore& p) const {
+std::vector<SavedContact> NeighbourList::saveContacts(const ParticleStore& p,
+                                                     std::vector<Vec3>* hints) const {
     std::vector<SavedContact> out;
-    const bool hints = hint_.size() == history_.size();
+    const bool withHints = hint_.size() == history_.size() && !hint_.empty();
+    if (hints) hints->clear();
     for (std::size_t i = 0; i + 1 < offset_.size(); ++i)
         for (std::uint32_t k = offset_[i]; k < offset_[i + 1]; ++k) {
-            const bool hinted = hints && !(hint_[k].array() == 0.0).all();
+            const bool hinted = withHints && !(hint_[k].array() == 0.0).all();
             if (!history_[k].carriesState() && !hinted) continue;
             const ParticleId a = p.id[i], b = p.id[neighbour_[k]];
             const PairKey key = makeKey(a, b);
-            const Vec3 h = hinted ? Vec3(a < b ? hint_[k] : Vec3(-hint_[k])) : Vec3::Zero();
-            out.push_back({key.a, key.b, oriented(history_[k], a, b), h});
+            out.push_back({key.a, key.b, oriented(history_[k], a, b)});
+            if (hints && withHints) hints->push_back(a < b ? hint_[k] : Vec3(-hint_[k]));
         }
     return out;
 }
 
-void NeighbourList::restoreContacts(const ParticleStore& p,
-                                    const std::vector<SavedContact>& saved) {
-    std::vector<std::pair<PairKey, const SavedContact*>> byKey;
+void NeighbourList::restoreContacts(const ParticleStore& p, const std::vector<SavedContact>& saved,
+                                    const std::vector<Vec3>& hints) {
+    // saved index by key; the hint of saved[s] is hints[s] when there are hints
+    std::vector<std::pair<PairKey, std::size_t>> byKey;
     byKey.reserve(saved.size());
-    for (const SavedContact& c : saved)
-        byKey.push_back({makeKey(c.a, c.b), &c});
-    const bool hints = hint_.size() == history_.size();
+    for (std::size_t c = 0; c < saved.size(); ++c)
+        byKey.push_back({makeKey(saved[c].a, saved[c].b), c});
     std::sort(byKey.begin(), byKey.end(),
               [](const auto& x, const auto& y) { return x.first < y.first; });
+    const bool withHints = hint_.size() == history_.size() && hints.size() == saved.size();
     for (std::size_t i = 0; i + 1 < offset_.size(); ++i)
         for (std::uint32_t k = offset_[i]; k < offset_[i + 1]; ++k) {
             const PairKey key = makeKey(p.id[i], p.id[neighbour_[k]]);
@@ -267,10 +270,11 @@ void NeighbourList::restoreContacts(const ParticleStore& p,
                                  [](const auto& x, const PairKey& y) { return x.first < y; });
             const bool found = it != byKey.end() && !(key < it->first);
             const ParticleId a = p.id[i], b = p.id[neighbour_[k]];
-            history_[k] = found ? oriented(it->second->history, a, b) : ContactHistory{};
-            if (hints)
-                hint_[k] = !found ? Vec3::Zero()
-                                  : a < b ? it->second->hint : Vec3(-it->second->hint);
+            history_[k] = found ? oriented(saved[it->second].history, a, b) : ContactHistory{};
+            if (withHints) {
+                const Vec3 h = found ? hints[it->second] : Vec3::Zero();
+                hint_[k] = a < b ? h : Vec3(-h);
+            }
         }
 }
 

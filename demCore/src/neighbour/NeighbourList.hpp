@@ -22,7 +22,6 @@ namespace dem {
 struct SavedContact {
     ParticleId a, b; ///< a < b; the history is a's relative to b
     ContactHistory history;
-    Vec3 hint = Vec3::Zero(); ///< narrow-phase direction, from a into b (zero: none)
 };
 
 class NeighbourList {
@@ -53,9 +52,13 @@ class NeighbourList {
     double skin() const { return skin_; }
 
     /// Histories of touching pairs and narrow-phase directions, by id (for restarts).
-    std::vector<SavedContact> saveContacts(const ParticleStore& p) const;
+    /// `hints`, if given, gets the narrow-phase direction of each (from a into b; zero: none),
+    /// in the same order; it stays empty when every particle is a sphere.
+    std::vector<SavedContact> saveContacts(const ParticleStore& p,
+                                           std::vector<Vec3>* hints = nullptr) const;
     /// Puts saved histories back onto the current pairs.
-    void restoreContacts(const ParticleStore& p, const std::vector<SavedContact>& saved);
+    void restoreContacts(const ParticleStore& p, const std::vector<SavedContact>& saved,
+                         const std::vector<Vec3>& hints = {});
 
   private:
     void buildPairs(const ParticleStore& p, const std::vector<Vec3>& pos);

@@ -26,14 +26,15 @@ std::size_t ParticleStore::addSphere(ParticleId pid, int materialType, double r,
 
 std::size_t ParticleStore::addSuperquadric(ParticleId pid, int materialType, const Superquadric& s,
                                            double density, const Vec3& pos, const Quat& orientation,
-                                           const Vec3& vel, const Vec3& angVel) {
+                                           const Vec3& vel, const Vec3& angVel,
+                                           const ShapeProperties* known) {
     // particles of one shape share its entry
     std::size_t k = 0;
     for (; k < shapes.size(); ++k) {
         const Superquadric& g = shapes[k].geometry;
         if (g.halfAxes == s.halfAxes && g.n1 == s.n1 && g.n2 == s.n2) break;
     }
-    if (k == shapes.size()) shapes.push_back({s, shapeProperties(s)});
+    if (k == shapes.size()) shapes.push_back({s, known ? *known : shapeProperties(s)});
     const ShapeProperties& sp = shapes[k].properties;
     const std::size_t i = addSphere(pid, materialType, sp.boundingRadius, 1.0, pos, vel, angVel);
     shape[i] = static_cast<std::int32_t>(k);

@@ -60,9 +60,11 @@ struct ParticleStore {
 
     /// Appends an owned superquadric of the given density and orientation (body to world);
     /// returns its index. Its radius is the shape's bounding radius (for the broad phase).
+    /// `known`: the shape's properties if the caller has them (they take a search to find).
     std::size_t addSuperquadric(ParticleId pid, int materialType, const Superquadric& s,
                                 double density, const Vec3& pos, const Quat& orientation,
-                                const Vec3& vel = Vec3::Zero(), const Vec3& angVel = Vec3::Zero());
+                                const Vec3& vel = Vec3::Zero(), const Vec3& angVel = Vec3::Zero(),
+                                const ShapeProperties* known = nullptr);
 
     /// Makes the store hold n owned particles with every array sized (contents to be filled in,
     /// as a restart does).

@@ -90,6 +90,16 @@ Superquadric superquadricOfEquivalentDiameter(double d, double bOverA, double cO
     return {a * unit.halfAxes, n1, n2};
 }
 
+ShapeProperties scaledProperties(const ShapeProperties& p, double f) {
+    ShapeProperties q = p;
+    q.volume *= f * f * f;
+    q.principalInertia *= f * f * f * f * f;
+    q.boundingRadius *= f;
+    q.equivalentDiameter *= f;
+    q.turningCompliance /= f * f * f; // lever^2 / inertia per unit density: m^2 / m^5
+    return q;
+}
+
 ShapeProperties shapeProperties(const Superquadric& s) {
     const double a = s.halfAxes.x(), b = s.halfAxes.y(), c = s.halfAxes.z();
     const double e1 = 2.0 / s.n1, e2 = 2.0 / s.n2;

@@ -57,6 +57,9 @@ struct ShapeProperties {
 /// section 2.5); bounding radius by maximising |x| over the surface.
 ShapeProperties shapeProperties(const Superquadric& s);
 
+/// The properties of the same shape scaled by `factor` in every direction (no new search).
+ShapeProperties scaledProperties(const ShapeProperties& p, double factor);
+
 /// Exact volume alone (cheap: shapeProperties also searches the bounding radius).
 double superquadricVolume(const Superquadric& s);
 
