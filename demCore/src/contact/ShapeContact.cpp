@@ -129,7 +129,7 @@ class Search {
         return tangentialGradient(t).dot(s) / (from + s).norm();
     }
 
-    /// Line search along the tangent step s (at most a quarter turn): accepts a point that lowers
+    /// Line search along the tangent step s (at most half a radian): accepts a point that lowers
     /// g enough (Armijo) where the slope has fallen to half (Wolfe). When a step overshoots the
     /// minimum (the slope changes sign, as Newton does near flat faces, where g grows like
     /// |angle|^(n/(n-1)) and the full step lands several times too far), the bracket is narrowed

@@ -13,7 +13,7 @@
 // is not positive definite, a scaled gradient step. At the optimum the support points p_i, p_j
 // lie on one line along u, p_i - p_j = delta u; the contact point is their midpoint.
 //
-// Robustness: steps are bounded (a quarter turn), every step must lower g (Armijo), and if the
+// Robustness: steps are bounded (half a radian), every step must lower g (Armijo), and if the
 // iteration stalls it restarts from the centre line with gradient steps (the fallback). A pair
 // that still fails is reported as unresolved and takes the best direction found.
 #pragma once
