@@ -29,9 +29,10 @@ inline Vec3 randomUnit(std::mt19937_64& rng) {
     return Vec3(n(rng), n(rng), n(rng)).normalized();
 }
 
-/// Random shapes of the kinds the issue names: ellipsoids, blocky (m up to 10), cylinder-like.
+/// Random shapes of the kinds the issue names: ellipsoids, blocky (m up to 10), cylinder-like;
+/// aspect ratios b/a, c/a from 0.3 to 1.
 inline Superquadric randomShape(std::mt19937_64& rng, double size) {
-    std::uniform_real_distribution<double> aspect(0.5, 1.0), expo(2.0, 10.0), pick(0.0, 1.0);
+    std::uniform_real_distribution<double> aspect(0.3, 1.0), expo(2.0, 10.0), pick(0.0, 1.0);
     const double a = size, b = size * aspect(rng), c = size * aspect(rng);
     const double kind = pick(rng);
     if (kind < 0.3) return Superquadric::uniform(a, b, c, 2.0);
@@ -187,10 +188,10 @@ inline PairBatch compareRandomPairs(int nPairs, unsigned seed, double size, doub
     return r;
 }
 
-/// What every batch must show: most pairs touching, touching decided as the brute force does,
-/// none unresolved, overlap and g at the normal within 1e-6 of the smaller size.
+/// What every batch must show: a quarter of the pairs or more touching, touching decided as
+/// the brute force does, none unresolved, overlap and g at the normal within 1e-6 of the smaller size.
 inline void expectAgreement(const PairBatch& r) {
-    EXPECT_GT(r.touching, r.pairs / 3);
+    EXPECT_GT(r.touching, r.pairs / 4);
     EXPECT_EQ(r.wrongSide, 0);
     EXPECT_EQ(r.unresolved, 0);
     EXPECT_LT(r.worstOverlap, 1e-6);
