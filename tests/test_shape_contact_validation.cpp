@@ -1,8 +1,8 @@
 // ctest-label: validation
 // The convex narrow phase on 10^4 random pairs of ellipsoids, blocky (m <= 10) and cylinder-like
-// superquadrics (aspect ratios 0.3 to 1) in random orientations, against a brute-force global search over all directions
-// (tests/ShapeContactReference.hpp): overlap and normal to 1e-6 of the size, touching or not
-// decided alike, no pair unresolved. Then the same at a 10:1 size ratio.
+// superquadrics (aspect ratios 0.3 to 1) in random orientations, against a brute-force global
+// search over all directions (tests/ShapeContactReference.hpp): overlap and normal to 1e-6 of
+// the size, touching or not decided alike, no pair unresolved. Then the same at 10:1 sizes.
 #include "ShapeContactReference.hpp"
 
 #include <gtest/gtest.h>
