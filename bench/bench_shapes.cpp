@@ -18,17 +18,22 @@ namespace {
 struct PairCase {
     Superquadric a, b;
     ContactBody bi, bj;
-    Vec3 hint;  ///< converged direction of the previous step
-    Mat3 turn;  ///< rotation applied to both per step (about 1e-3 rad)
+    Vec3 hint; ///< converged direction of the previous step
+    Mat3 turn; ///< rotation applied to both per step (about 1e-3 rad)
 };
 
 Superquadric shapeOf(int kind, double size) {
     switch (kind) {
-    case 0: return Superquadric::uniform(size, size, size, 2.0);            // sphere-shaped
-    case 1: return Superquadric::uniform(size, 0.7 * size, 0.5 * size, 2.0); // ellipsoid 2:1
-    case 2: return Superquadric::uniform(size, 0.7 * size, 0.5 * size, 4.0); // m = 4, 2:1
-    case 3: return Superquadric::uniform(size, 0.8 * size, 0.6 * size, 8.0); // m = 8
-    default: return {Vec3(0.6 * size, 0.6 * size, size), 8.0, 2.0};       // cylinder-like
+    case 0:
+        return Superquadric::uniform(size, size, size, 2.0); // sphere-shaped
+    case 1:
+        return Superquadric::uniform(size, 0.7 * size, 0.5 * size, 2.0); // ellipsoid 2:1
+    case 2:
+        return Superquadric::uniform(size, 0.7 * size, 0.5 * size, 4.0); // m = 4, 2:1
+    case 3:
+        return Superquadric::uniform(size, 0.8 * size, 0.6 * size, 8.0); // m = 8
+    default:
+        return {Vec3(0.6 * size, 0.6 * size, size), 8.0, 2.0}; // cylinder-like
     }
 }
 
@@ -39,7 +44,8 @@ std::vector<PairCase> makePairs(int kind) {
     std::vector<PairCase> pairs;
     const double size = 0.002;
     while (pairs.size() < 256) {
-        PairCase c{shapeOf(kind, size), shapeOf(kind, size), {}, {}, Vec3::Zero(), Mat3::Identity()};
+        PairCase c{shapeOf(kind, size), shapeOf(kind, size), {}, {},
+                   Vec3::Zero(),        Mat3::Identity()};
         auto rot = [&] {
             return Quat(n(rng), n(rng), n(rng), n(rng)).normalized().toRotationMatrix();
         };
@@ -49,7 +55,8 @@ std::vector<PairCase> makePairs(int kind) {
         const double reach = superquadricSupport(c.a, c.bi.rotation.transpose() * line).h +
                              superquadricSupport(c.b, -(c.bj.rotation.transpose() * line)).h;
         c.bj.x = (reach - 0.005 * size) * line;
-        c.turn = Eigen::AngleAxisd(1e-3, Vec3(n(rng), n(rng), n(rng)).normalized()).toRotationMatrix();
+        c.turn =
+            Eigen::AngleAxisd(1e-3, Vec3(n(rng), n(rng), n(rng)).normalized()).toRotationMatrix();
         pairs.push_back(c);
     }
     return pairs;

@@ -16,7 +16,6 @@
 
 namespace dem::reference {
 
-
 inline Mat3 randomRotation(std::mt19937_64& rng) {
     std::normal_distribution<double> n(0.0, 1.0);
     Quat q(n(rng), n(rng), n(rng), n(rng));
@@ -108,8 +107,10 @@ inline std::pair<double, Vec3> bruteMinimum(const PairFunction& g) {
             if (fr < F[lo]) {
                 const double ex = 3 * cx - 2 * P[hi][0], ey = 3 * cy - 2 * P[hi][1];
                 const double fe = f(ex, ey);
-                if (fe < fr) P[hi][0] = ex, P[hi][1] = ey, F[hi] = fe;
-                else P[hi][0] = rx, P[hi][1] = ry, F[hi] = fr;
+                if (fe < fr)
+                    P[hi][0] = ex, P[hi][1] = ey, F[hi] = fe;
+                else
+                    P[hi][0] = rx, P[hi][1] = ry, F[hi] = fr;
             } else if (fr < F[mid]) {
                 P[hi][0] = rx, P[hi][1] = ry, F[hi] = fr;
             } else {
@@ -127,12 +128,10 @@ inline std::pair<double, Vec3> bruteMinimum(const PairFunction& g) {
             if (std::abs(P[hi][0] - P[lo][0]) + std::abs(P[hi][1] - P[lo][1]) < 1e-13) break;
         }
         const int lo = int(std::min_element(F, F + 3) - F);
-        if (F[lo] < best.first)
-            best = {F[lo], (u0 + P[lo][0] * t1 + P[lo][1] * t2).normalized()};
+        if (F[lo] < best.first) best = {F[lo], (u0 + P[lo][0] * t1 + P[lo][1] * t2).normalized()};
     }
     return best;
 }
-
 
 /// How the narrow phase did on a batch of random pairs, against bruteMinimum.
 struct PairBatch {
@@ -181,15 +180,17 @@ inline PairBatch compareRandomPairs(int nPairs, unsigned seed, double size, doub
         r.worstNormal = std::max(r.worstNormal, std::abs(gAtNormal - brute.first) / small);
     }
     r.meanEvaluations = double(evaluations) / nPairs;
-    std::printf("touching %d of %d, fell back %d, unresolved %d, wrong side %d, worst overlap "
-                "error %.2e, worst g at normal %.2e (of the smaller size), %.1f evaluations per pair\n",
-                r.touching, nPairs, r.fellBack, r.unresolved, r.wrongSide, r.worstOverlap,
-                r.worstNormal, r.meanEvaluations);
+    std::printf(
+        "touching %d of %d, fell back %d, unresolved %d, wrong side %d, worst overlap "
+        "error %.2e, worst g at normal %.2e (of the smaller size), %.1f evaluations per pair\n",
+        r.touching, nPairs, r.fellBack, r.unresolved, r.wrongSide, r.worstOverlap, r.worstNormal,
+        r.meanEvaluations);
     return r;
 }
 
 /// What every batch must show: a quarter of the pairs or more touching, touching decided as
-/// the brute force does, none unresolved, overlap and g at the normal within 1e-6 of the smaller size.
+/// the brute force does, none unresolved, overlap and g at the normal within 1e-6 of the smaller
+/// size.
 inline void expectAgreement(const PairBatch& r) {
     EXPECT_GT(r.touching, r.pairs / 4);
     EXPECT_EQ(r.wrongSide, 0);

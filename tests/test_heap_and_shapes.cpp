@@ -55,7 +55,8 @@ TEST(HeapAngle, PackingOfASimpleCubicBlockIsPiOverSix) {
     for (int i = 0; i < 20; ++i)
         for (int k = 0; k < 10; ++k)
             for (int j = 0; j < 3; ++j)
-                g.push_back({(i + 0.5) * d, k * d, (k + 1) * d, (k + 0.5) * d, kPi / 6 * d * d * d});
+                g.push_back(
+                    {(i + 0.5) * d, k * d, (k + 1) * d, (k + 0.5) * d, kPi / 6 * d * d * d});
     HeapSettings s;
     s.binWidth = d;
     const HeapProfile h = measureHeap(g, s, 3 * d);
@@ -148,10 +149,10 @@ TEST(ShapeCreation, DrawsShapesFromTheirDistributions) {
 }
 
 TEST(ShapeCreation, FixedOrientationAndTwoExponents) {
-    const auto c = loadCase(shapeCase(
-        "shapes_fixed", "{type: superquadric, exponentAxial: 8, exponentRadial: 2, "
-                        "aspectRatioB: 1, aspectRatioC: 1.5, "
-                        "orientation: {axis: [1, 0, 0], angle: 90}}"));
+    const auto c = loadCase(shapeCase("shapes_fixed",
+                                      "{type: superquadric, exponentAxial: 8, exponentRadial: 2, "
+                                      "aspectRatioB: 1, aspectRatioC: 1.5, "
+                                      "orientation: {axis: [1, 0, 0], angle: 90}}"));
     const ParticleStore& p = c->sim.particles;
     const Quat q(Eigen::AngleAxisd(0.5 * kPi, Vec3::UnitX()));
     for (std::size_t i = 0; i < p.size(); ++i) {

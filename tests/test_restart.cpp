@@ -34,7 +34,8 @@ particles:
       diameter: {distribution: uniform, min: 0.003, max: 0.004}
       count: 60
       seed: 9
-      shape: )" + shape + "\n") << R"(walls:
+      shape: )" + shape + "\n")
+      << R"(walls:
   - {name: drum, type: cylinder, material: steel, base: [0, 0, 0], axis: [0, 0, 1],
      radius: 0.03, length: 0.02, motion: {type: rotation, rpm: 60}}
 interactions:

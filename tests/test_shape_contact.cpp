@@ -16,7 +16,6 @@
 using namespace dem;
 using namespace dem::reference;
 
-
 TEST(SupportFunction, AgreesWithTheSupportPointAndABruteForceSurfaceSearch) {
     std::mt19937_64 rng(11);
     for (int k = 0; k < 60; ++k) {
@@ -28,8 +27,8 @@ TEST(SupportFunction, AgreesWithTheSupportPointAndABruteForceSurfaceSearch) {
         EXPECT_NEAR(s.insideFunction(v.point), 1.0, 1e-10);
         // the closed form is the true maximum over the surface (never below the search)
         const double brute = bruteSupport(s, d);
-        EXPECT_NEAR(v.h, brute, 1e-9 * 0.002) << "shape " << s.halfAxes.transpose() << " n "
-                                              << s.n1 << " " << s.n2;
+        EXPECT_NEAR(v.h, brute, 1e-9 * 0.002)
+            << "shape " << s.halfAxes.transpose() << " n " << s.n1 << " " << s.n2;
         EXPECT_GE(v.h, brute - 1e-15);
     }
 }
@@ -68,7 +67,8 @@ TEST(SupportFunction, SphereAndEllipsoidLimits) {
     EXPECT_LT((v.hessian - ref.hessian).norm(), 1e-15);
     // ellipsoid: h = |D d|, point = D^2 d / h
     const Vec3 ax(0.004, 0.002, 0.001);
-    const SupportValue e = superquadricSupport(Superquadric::uniform(ax.x(), ax.y(), ax.z(), 2.0), d);
+    const SupportValue e =
+        superquadricSupport(Superquadric::uniform(ax.x(), ax.y(), ax.z(), 2.0), d);
     const Vec3 Dd = ax.cwiseProduct(d);
     EXPECT_NEAR(e.h, Dd.norm(), 1e-18);
     EXPECT_LT((e.point - ax.cwiseProduct(Dd) / Dd.norm()).norm(), 1e-18);

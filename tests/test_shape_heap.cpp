@@ -60,20 +60,19 @@ TEST(ShapeHeap, ShapedGrainsStandSteeperAndRodsPackLooser) {
     const std::string base =
         demtest::readText(fs::path(DEM_SOURCE_DIR) / "tutorials/dry/shapeHeap/dem.yaml");
     const std::string marker = "      # SHAPE (Allrun puts the superquadrics' shape block here)";
-    const std::string blocksYaml = edited(
-        base, {{marker, "      shape: {type: superquadric, exponent: 6, aspectRatioB: 0.6, "
-                        "aspectRatioC: 0.5}"}});
-    const std::string rodsYaml = edited(
-        base, {{marker, "      shape: {type: superquadric, exponent: 4, aspectRatioB: 0.4, "
-                        "aspectRatioC: 0.4}"}});
+    const std::string blocksYaml =
+        edited(base, {{marker, "      shape: {type: superquadric, exponent: 6, aspectRatioB: 0.6, "
+                               "aspectRatioC: 0.5}"}});
+    const std::string rodsYaml =
+        edited(base, {{marker, "      shape: {type: superquadric, exponent: 4, aspectRatioB: 0.4, "
+                               "aspectRatioC: 0.4}"}});
     const Heap spheres = runHeap("heap_spheres", base, 0.6);
     const Heap blocks = runHeap("heap_blocks", blocksYaml, 0.6);
     const Heap rods = runHeap("heap_rods", rodsYaml, 0.6);
     std::printf("heap angle / height / packing: spheres %.1f deg %.1f mm %.3f, blocks %.1f deg "
                 "%.1f mm %.3f, rods %.1f deg %.1f mm %.3f\n",
                 spheres.angle, 1e3 * spheres.height, spheres.packing, blocks.angle,
-                1e3 * blocks.height, blocks.packing, rods.angle, 1e3 * rods.height,
-                rods.packing);
+                1e3 * blocks.height, blocks.packing, rods.angle, 1e3 * rods.height, rods.packing);
     // the spheres spread to a low mound a few grains high; both shapes stand
     EXPECT_GT(blocks.angle, spheres.angle + 10.0);
     EXPECT_GT(rods.angle, spheres.angle + 10.0);

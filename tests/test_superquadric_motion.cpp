@@ -13,8 +13,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 #include <iostream>
+#include <random>
 
 using namespace dem;
 
@@ -120,8 +120,8 @@ TEST(SuperquadricMotion, TimeStepAllowsForOffCentreImpacts) {
     for (int k = 0; k < 200000; ++k) {
         const Vec3 n = Vec3(nd(rng), nd(rng), nd(rng)).normalized();
         const Vec3 lever = shape.support(n).cross(n);
-        lightest = std::min(lightest, 1.0 / (p.invMass[0] + lever.cwiseProduct(lever).dot(
-                                                                I.cwiseInverse())));
+        lightest = std::min(lightest,
+                            1.0 / (p.invMass[0] + lever.cwiseProduct(lever).dot(I.cwiseInverse())));
     }
     EXPECT_LE(mEff, lightest);
     EXPECT_GT(mEff, 0.98 * lightest);

@@ -15,8 +15,8 @@ namespace {
 
 /// Two bodies approaching with spin and an offset, so that the collision has tangential sliding
 /// and sticking: either as spheres or as superquadrics with the given shapes (nullptr: sphere).
-std::unique_ptr<Simulation> pair(const Superquadric* a, const Superquadric* b, double ra,
-                                 double rb, double mu) {
+std::unique_ptr<Simulation> pair(const Superquadric* a, const Superquadric* b, double ra, double rb,
+                                 double mu) {
     auto s = demtest::makeSim(2500.0);
     demtest::setLinearLaw(*s, 2e4, 0.6, mu);
     const Vec3 xa(0, 0, 0), xb(ra + rb + 2e-4, 0.3 * rb, 0.1 * rb);
@@ -24,10 +24,14 @@ std::unique_ptr<Simulation> pair(const Superquadric* a, const Superquadric* b, d
     const Vec3 wa(10, -20, 30), wb(-5, 15, 8);
     const Quat qa(Eigen::AngleAxisd(0.4, Vec3(1, 2, 3).normalized()));
     const Quat qb(Eigen::AngleAxisd(1.1, Vec3(-1, 0.5, 2).normalized()));
-    if (a) s->particles.addSuperquadric(0, 0, *a, 2500.0, xa, qa, va, wa);
-    else s->particles.addSphere(0, 0, ra, 2500.0, xa, va, wa);
-    if (b) s->particles.addSuperquadric(1, 0, *b, 2500.0, xb, qb, vb, wb);
-    else s->particles.addSphere(1, 0, rb, 2500.0, xb, vb, wb);
+    if (a)
+        s->particles.addSuperquadric(0, 0, *a, 2500.0, xa, qa, va, wa);
+    else
+        s->particles.addSphere(0, 0, ra, 2500.0, xa, va, wa);
+    if (b)
+        s->particles.addSuperquadric(1, 0, *b, 2500.0, xb, qb, vb, wb);
+    else
+        s->particles.addSphere(1, 0, rb, 2500.0, xb, vb, wb);
     s->dt = s->minCollisionTime(1.0) / 60.0;
     s->skin = 5e-4;
     return s;
@@ -101,8 +105,8 @@ TEST(SuperquadricPairs, IsolatedCollisionsConserveMomentum) {
             touching += s->contactStats().contacts;
             // Newton's third law and no net moment, every step
             ASSERT_LT((p.force[0] + p.force[1]).norm(), 1e-12 * (p.force[0].norm() + 1e-30));
-            const Vec3 moment = p.torque[0] + p.torque[1] + p.x[0].cross(p.force[0]) +
-                                p.x[1].cross(p.force[1]);
+            const Vec3 moment =
+                p.torque[0] + p.torque[1] + p.x[0].cross(p.force[0]) + p.x[1].cross(p.force[1]);
             ASSERT_LT(moment.norm(), 1e-10 * (p.force[0].norm() * 0.005 + 1e-30)) << "step " << k;
         }
         EXPECT_GT(touching, 10u) << "they collided";

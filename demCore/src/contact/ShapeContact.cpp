@@ -9,7 +9,9 @@ namespace dem {
 
 namespace {
 
-double square(double x) { return x * x; }
+double square(double x) {
+    return x * x;
+}
 
 /// Two unit vectors completing u to a right-handed orthonormal frame.
 void tangentBasis(const Vec3& u, Vec3& t1, Vec3& t2) {
@@ -22,8 +24,8 @@ void tangentBasis(const Vec3& u, Vec3& t1, Vec3& t2) {
 struct Trial {
     Vec3 u;
     double g;
-    Vec3 pi, pj; ///< support points relative to the centres
-    Vec3 t1, t2; ///< tangent basis at u
+    Vec3 pi, pj;          ///< support points relative to the centres
+    Vec3 t1, t2;          ///< tangent basis at u
     double h11, h12, h22; ///< t_a . (H_i(u) + H_j(-u)) t_b
 };
 
@@ -117,8 +119,8 @@ class Search {
 
     bool separated = false;
     int evaluations = 0;
-    Trial best{Vec3::UnitZ(), HUGE_VAL, Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero(),
-               0.0, 0.0, 0.0};
+    Trial best{Vec3::UnitZ(), HUGE_VAL, Vec3::Zero(), Vec3::Zero(), Vec3::Zero(),
+               Vec3::Zero(),  0.0,      0.0,          0.0};
 
   private:
     Vec3 tangentialGradient(const Trial& t) const { return t.pi - t.pj - t.g * t.u - d_; }
@@ -167,8 +169,8 @@ class Search {
                 return true;
             }
             // next trial: secant on the slope inside the bracket, kept off its ends
-            double t = (dhi > 0.0 && dlo < 0.0) ? lo + (hi - lo) * dlo / (dlo - dhi)
-                                                : 0.5 * (lo + hi);
+            double t =
+                (dhi > 0.0 && dlo < 0.0) ? lo + (hi - lo) * dlo / (dlo - dhi) : 0.5 * (lo + hi);
             t = std::clamp(t, lo + 0.05 * (hi - lo), hi - 0.05 * (hi - lo));
             if ((hi - lo) * len < 1e-15) break;
             alpha = t;

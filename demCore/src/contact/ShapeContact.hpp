@@ -25,10 +25,10 @@ namespace dem {
 
 /// One body of a pair, in the world frame.
 struct ContactBody {
-    Vec3 x;                               ///< centre
-    Mat3 rotation = Mat3::Identity();     ///< body to world
-    const Superquadric* shape = nullptr;  ///< nullptr: a sphere of `radius`
-    double radius = 0.0;                  ///< sphere radius, or the shape's bounding radius
+    Vec3 x;                              ///< centre
+    Mat3 rotation = Mat3::Identity();    ///< body to world
+    const Superquadric* shape = nullptr; ///< nullptr: a sphere of `radius`
+    double radius = 0.0;                 ///< sphere radius, or the shape's bounding radius
 };
 
 struct ShapeContactSettings {
@@ -40,10 +40,10 @@ struct ShapeContactSettings {
 
 struct ShapeContact {
     bool touching = false;
-    double overlap = 0.0; ///< penetration depth (> 0 when touching; else an upper bound of -gap)
-    Vec3 normal;          ///< unit, from j towards i (the sphere path's convention)
-    Vec3 point;           ///< contact point, world frame
-    int iterations = 0;   ///< evaluations of g used
+    double overlap = 0.0;    ///< penetration depth (> 0 when touching; else an upper bound of -gap)
+    Vec3 normal;             ///< unit, from j towards i (the sphere path's convention)
+    Vec3 point;              ///< contact point, world frame
+    int iterations = 0;      ///< evaluations of g used
     bool fellBack = false;   ///< the Newton phase stalled and the fallback ran
     bool unresolved = false; ///< neither converged: the best direction found was used
 };

@@ -5,9 +5,9 @@
 
 #include <algorithm>
 #include <array>
-#include <map>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <unordered_map>
 
@@ -218,8 +218,10 @@ namespace {
 SizeDistribution numberOrDistribution(const Dict& d, const std::string& key, double fallback,
                                       double lo, double hi) {
     SizeDistribution s = SizeDistribution::fixed(fallback);
-    if (d.isMap(key)) s = SizeDistribution::read(d.sub(key));
-    else if (d.has(key)) s = SizeDistribution::fixed(d.getInRange(key, lo, hi));
+    if (d.isMap(key))
+        s = SizeDistribution::read(d.sub(key));
+    else if (d.has(key))
+        s = SizeDistribution::fixed(d.getInRange(key, lo, hi));
     if (s.minDiameter() < lo || s.maxDiameter() > hi) {
         std::ostringstream m;
         m << "a distribution whose values stay in [" << lo << ", " << hi << "] (it spans "
@@ -243,13 +245,14 @@ ShapeDistribution ShapeDistribution::read(const Dict& d) {
         d.fail("exponent", "either 'exponent' (Cleary's m) or 'exponentAxial' and "
                            "'exponentRadial', not both");
     if (d.has("exponentAxial") || d.has("exponentRadial")) {
-        for (const auto& [k, other] : {std::pair<std::string, std::string>{"exponentAxial",
-                                                                           "exponentRadial"},
-                                       {"exponentRadial", "exponentAxial"}})
+        for (const auto& [k, other] :
+             {std::pair<std::string, std::string>{"exponentAxial", "exponentRadial"},
+              {"exponentRadial", "exponentAxial"}})
             if (d.has(k) && !d.has(other))
-                d.fail(k, "'" + other + "' beside it: the two-exponent form needs both "
-                          "(exponentAxial n1 between z and the xy plane, exponentRadial n2 "
-                          "within it)");
+                d.fail(k, "'" + other +
+                              "' beside it: the two-exponent form needs both "
+                              "(exponentAxial n1 between z and the xy plane, exponentRadial n2 "
+                              "within it)");
         s.twoExponents_ = true;
         s.n1_ = numberOrDistribution(d, "exponentAxial", 2.0, 2.0, 50.0);
         s.n2_ = numberOrDistribution(d, "exponentRadial", 2.0, 2.0, 50.0);
@@ -326,15 +329,18 @@ std::size_t fillRegion(ParticleStore& p, const FillRequest& req, std::mt19937_64
                                              g.shape.n1, g.shape.n2};
             auto it = unitForms.find(form);
             if (it == unitForms.end())
-                it = unitForms.emplace(form, shapeProperties({g.shape.halfAxes / a, g.shape.n1,
-                                                              g.shape.n2})).first;
+                it = unitForms
+                         .emplace(form,
+                                  shapeProperties({g.shape.halfAxes / a, g.shape.n1, g.shape.n2}))
+                         .first;
             g.props = scaledProperties(it->second, a);
             g.r = g.props.boundingRadius;
         }
         grains.push_back(g);
     }
     // big ones first: they are the hard ones to fit
-    std::sort(grains.begin(), grains.end(), [](const Grain& a, const Grain& b) { return a.r > b.r; });
+    std::sort(grains.begin(), grains.end(),
+              [](const Grain& a, const Grain& b) { return a.r > b.r; });
     const double dMax = grains.empty() ? 0 : 2.0 * grains.front().r;
     PlacementGrid grid(std::max(dMax, 1e-12));
     double rMaxExisting = 0;

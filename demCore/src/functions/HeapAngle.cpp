@@ -28,8 +28,7 @@ double slope(const std::vector<double>& x, const std::vector<double>& y) {
 
 } // namespace
 
-HeapProfile measureHeap(const std::vector<HeapGrain>& grains, const HeapSettings& s,
-                        double depth) {
+HeapProfile measureHeap(const std::vector<HeapGrain>& grains, const HeapSettings& s, double depth) {
     HeapProfile h;
     if (grains.empty() || !(s.binWidth > 0)) return h;
     double lo = grains[0].along, hi = lo, floor = grains[0].bottom;
@@ -74,8 +73,9 @@ HeapProfile measureHeap(const std::vector<HeapGrain>& grains, const HeapSettings
     h.angleRight = flank(+1, &h.binsRight);
     const int fitted = (h.binsLeft >= 2) + (h.binsRight >= 2);
     if (fitted > 0)
-        h.angle = ((h.binsLeft >= 2 ? h.angleLeft : 0.0) + (h.binsRight >= 2 ? h.angleRight : 0.0)) /
-                  fitted;
+        h.angle =
+            ((h.binsLeft >= 2 ? h.angleLeft : 0.0) + (h.binsRight >= 2 ? h.angleRight : 0.0)) /
+            fitted;
 
     // packing inside the upper half: bins above half height, a grain diameter in from the
     // floor and from the bin's top
@@ -87,7 +87,8 @@ HeapProfile measureHeap(const std::vector<HeapGrain>& grains, const HeapSettings
             vSolid += g.volume;
     }
     for (std::size_t b = 0; b < nb; ++b)
-        if (inside(b)) vBulk += std::max(0.0, top[b] - floor - 2 * meanDiameter) * s.binWidth * depth;
+        if (inside(b))
+            vBulk += std::max(0.0, top[b] - floor - 2 * meanDiameter) * s.binWidth * depth;
     h.packing = vBulk > 0 ? vSolid / vBulk : 0.0;
     return h;
 }
@@ -129,9 +130,9 @@ HeapAngleFunction::HeapAngleFunction(const std::string& name, const Dict& d)
 }
 
 void HeapAngleFunction::start(const Simulation& sim, const std::filesystem::path& caseDir) {
-    out_ = openDat(caseDir, sim.time(), "heap.dat",
-                   {"time", "angle", "angleLeft", "angleRight", "height", "packing", "binsLeft",
-                    "binsRight"});
+    out_ = openDat(
+        caseDir, sim.time(), "heap.dat",
+        {"time", "angle", "angleLeft", "angleRight", "height", "packing", "binsLeft", "binsRight"});
 }
 
 void HeapAngleFunction::execute(const Simulation& sim) {

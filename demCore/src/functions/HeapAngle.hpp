@@ -30,23 +30,22 @@ struct HeapGrain {
 };
 
 struct HeapSettings {
-    double binWidth = 0.0;    ///< m
-    double depth = 0.0;       ///< extent across the axis (a slot's width); 0: from the grains
-    double fitLow = 0.2;      ///< fractions of the heap height between which flanks are fitted
+    double binWidth = 0.0; ///< m
+    double depth = 0.0;    ///< extent across the axis (a slot's width); 0: from the grains
+    double fitLow = 0.2;   ///< fractions of the heap height between which flanks are fitted
     double fitHigh = 0.8;
 };
 
 struct HeapProfile {
-    double height = 0.0;                   ///< peak above the floor, m
+    double height = 0.0;                      ///< peak above the floor, m
     double angleLeft = 0.0, angleRight = 0.0; ///< flank angles, degrees (0 if too few bins)
-    double angle = 0.0;                    ///< mean of the flanks that could be fitted, degrees
-    double packing = 0.0;                  ///< solid fraction inside the heap's upper half
-    int binsLeft = 0, binsRight = 0;       ///< bins in each flank's fit
+    double angle = 0.0;                       ///< mean of the flanks that could be fitted, degrees
+    double packing = 0.0;                     ///< solid fraction inside the heap's upper half
+    int binsLeft = 0, binsRight = 0;          ///< bins in each flank's fit
 };
 
 /// The measurement itself, on plain values (tested directly).
-HeapProfile measureHeap(const std::vector<HeapGrain>& grains, const HeapSettings& s,
-                        double depth);
+HeapProfile measureHeap(const std::vector<HeapGrain>& grains, const HeapSettings& s, double depth);
 
 /// The store's particles as heap grains along horizontal axis 0 (x) or 1 (y); `depth` gets the
 /// extent across it.

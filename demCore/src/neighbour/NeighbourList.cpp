@@ -59,8 +59,7 @@ void NeighbourList::buildFrom(const ParticleStore& p, const std::vector<Vec3>& r
     history_.assign(neighbour_.size(), ContactHistory{});
     // contact directions only where the narrow phase needs them (some particle is not a sphere)
     if (!p.shapes.empty()) hint_.assign(neighbour_.size(), Vec3::Zero());
-    if (!oldHistory.empty())
-        carryHistory(p, oldOffset, oldNeighbour, oldHistory, oldHints, oldIds);
+    if (!oldHistory.empty()) carryHistory(p, oldOffset, oldNeighbour, oldHistory, oldHints, oldIds);
     idOf_ = p.id;
     ++builds_;
 }
@@ -236,7 +235,7 @@ bool NeighbourList::needsRebuild(const ParticleStore& p) const {
 }
 
 std::vector<SavedContact> NeighbourList::saveContacts(const ParticleStore& p,
-                                                     std::vector<Vec3>* hints) const {
+                                                      std::vector<Vec3>* hints) const {
     std::vector<SavedContact> out;
     const bool withHints = hint_.size() == history_.size() && !hint_.empty();
     if (hints) hints->clear();

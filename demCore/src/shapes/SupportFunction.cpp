@@ -83,8 +83,8 @@ SupportValue oneExponentSupport(const Vec3& ax, const Vec3& z, double q, double 
         const double k = h / sum;
         for (int a = 0; a < 3; ++a)
             if (w[a] > 0.0) {
-                g[a] = P[a] * k / w[a];                   // (w/h)^(q-1)
-                t[a] = std::min(g[a] * h / w[a], cap);    // (w/h)^(q-2)
+                g[a] = P[a] * k / w[a];                // (w/h)^(q-1)
+                t[a] = std::min(g[a] * h / w[a], cap); // (w/h)^(q-2)
             }
     }
     double H[3][3];

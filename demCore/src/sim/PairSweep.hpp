@@ -146,8 +146,8 @@ template <class Law, bool Energy>
 void shapedPair(PairSweep& s, std::uint32_t i, std::uint32_t j, std::uint32_t k, const Law& law,
                 Vec3& Fi, Vec3& Ti) {
     const ParticleStore& p = s.p;
-    const ShapeContact c = shapeContact(contactBody(p, i), contactBody(p, j), s.hint[k],
-                                        s.shapeSettings);
+    const ShapeContact c =
+        shapeContact(contactBody(p, i), contactBody(p, j), s.hint[k], s.shapeSettings);
     s.counter.countShape(c);
     s.hint[k] = -c.normal; // the optimum, or the separating direction: next step's start
     if (!c.touching) {
@@ -213,8 +213,7 @@ template <class Law, bool Energy, bool Shapes> void sweepPairsImpl(PairSweep& s)
                 if constexpr (Shapes) {
                     if (shape[i] >= 0 || shape[j] >= 0) {
                         shapedPair<Law, Energy>(s, static_cast<std::uint32_t>(i), j, k,
-                                                static_cast<const Law&>(*lawRow[type[j]]), Fi,
-                                                Ti);
+                                                static_cast<const Law&>(*lawRow[type[j]]), Fi, Ti);
                         continue;
                     }
                 }

@@ -206,8 +206,8 @@ int runCase(Case& c, const RunOptions& opt) {
             << " % of diameter\n";
         if (shapeCount[0] > 0)
             log << "  narrow phase " << shapeCount[0] << " pair-steps with a non-sphere, "
-                << shapeCount[1] / shapeCount[0] << " support evaluations each, "
-                << shapeCount[2] << " fell back, " << shapeCount[3] << " unresolved\n";
+                << shapeCount[1] / shapeCount[0] << " support evaluations each, " << shapeCount[2]
+                << " fell back, " << shapeCount[3] << " unresolved\n";
         const EnergyBudget e = sim.energy();
         log << "  energy       kinetic " << e.translational + e.rotational << " J";
         if (sim.trackEnergy)
