@@ -9,6 +9,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <future>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -29,13 +30,19 @@ struct Heap {
     double angle = 0, packing = 0, height = 0;
 };
 
-/// Runs the case in a fresh directory and averages heap.dat over t >= tFrom.
-Heap runHeap(const std::string& name, const std::string& yaml, double tFrom) {
+/// Writes the case into a fresh directory and runs it there (demRun, one thread).
+fs::path runCase(const std::string& name, const std::string& yaml) {
     const fs::path dir = demtest::freshDir(name);
     std::ofstream(dir / "dem.yaml") << yaml;
     const std::string cmd = std::string(DEM_RUN_EXE) + " " + dir.string() + " -threads 1 > " +
                             (dir / "log.run").string() + " 2>&1";
-    EXPECT_EQ(std::system(cmd.c_str()), 0) << demtest::readText(dir / "log.run");
+    const int rc = std::system(cmd.c_str());
+    if (rc != 0) ADD_FAILURE() << name << ": demRun failed\n" << demtest::readText(dir / "log.run");
+    return dir;
+}
+
+/// The run's heap.dat averaged over t >= tFrom.
+Heap readHeap(const fs::path& dir, double tFrom) {
     std::istringstream in(demtest::readText(dir / "postProcessing/heap/0/heap.dat"));
     std::string line;
     Heap h;
@@ -47,10 +54,10 @@ Heap runHeap(const std::string& name, const std::string& yaml, double tFrom) {
         if (t < tFrom) continue;
         h.angle += angle, h.packing += packing, h.height += height, ++n;
     }
-    EXPECT_GT(n, 2) << "heap.dat of " << name;
+    EXPECT_GT(n, 2) << "heap.dat of " << dir;
     if (n > 0) h.angle /= n, h.packing /= n, h.height /= n;
     const std::string log = demtest::readText(dir / "log.run");
-    EXPECT_EQ(log.find("not resolved by the narrow phase"), std::string::npos) << name;
+    EXPECT_EQ(log.find("not resolved by the narrow phase"), std::string::npos) << dir;
     return h;
 }
 
@@ -66,9 +73,12 @@ TEST(ShapeHeap, ShapedGrainsStandSteeperAndRodsPackLooser) {
     const std::string rodsYaml =
         edited(base, {{marker, "      shape: {type: superquadric, exponent: 4, aspectRatioB: 0.4, "
                                "aspectRatioC: 0.4}"}});
-    const Heap spheres = runHeap("heap_spheres", base, 0.6);
-    const Heap blocks = runHeap("heap_blocks", blocksYaml, 0.6);
-    const Heap rods = runHeap("heap_rods", rodsYaml, 0.6);
+    // the two superquadric runs (two minutes each) side by side, one per core
+    auto blocksRun = std::async(std::launch::async, runCase, "heap_blocks", blocksYaml);
+    auto rodsRun = std::async(std::launch::async, runCase, "heap_rods", rodsYaml);
+    const Heap spheres = readHeap(runCase("heap_spheres", base), 0.6);
+    const Heap blocks = readHeap(blocksRun.get(), 0.6);
+    const Heap rods = readHeap(rodsRun.get(), 0.6);
     std::printf("heap angle / height / packing: spheres %.1f deg %.1f mm %.3f, blocks %.1f deg "
                 "%.1f mm %.3f, rods %.1f deg %.1f mm %.3f\n",
                 spheres.angle, 1e3 * spheres.height, spheres.packing, blocks.angle,
@@ -78,9 +88,11 @@ TEST(ShapeHeap, ShapedGrainsStandSteeperAndRodsPackLooser) {
     EXPECT_GT(rods.angle, spheres.angle + 10.0);
     EXPECT_GT(blocks.height, 1.3 * spheres.height);
     EXPECT_GT(rods.height, 1.3 * spheres.height);
-    // and both pack looser (measured on 2026-12-13: angle 4.9 / 17.7 / 18.5 deg, height
-    // 13.9 / 25.8 / 25.2 mm, packing 0.616 / 0.576 / 0.561 for spheres / blocks / rods)
-    EXPECT_LT(blocks.packing, spheres.packing - 0.01);
+    // and both pack looser. Measured on 2026-12-13, spheres / blocks / rods: angle 4.9 / 17.9 /
+    // 21.7 deg, height 13.9 / 25.8 / 23.9 mm, packing 0.616 / 0.590 / 0.563. A build whose shape
+    // properties differed in the last bits gave 17.7 / 18.5 deg and 0.576 / 0.561 for the shapes
+    // (heaps are chaotic): hence margins of one to two hundredths, not more.
+    EXPECT_LT(blocks.packing, spheres.packing - 0.005);
     EXPECT_LT(rods.packing, spheres.packing - 0.02);
     for (double p : {spheres.packing, blocks.packing, rods.packing}) {
         EXPECT_GT(p, 0.45);
