@@ -162,3 +162,14 @@ TEST(ShapeCreation, FixedOrientationAndTwoExponents) {
         EXPECT_LT(p.q[i].angularDistance(q), 1e-12);
     }
 }
+
+TEST(ShapeCreation, ExponentsMayBeDrawnOverTheWholeAcceptedRange) {
+    // a drawn exponent is not a size: the neighbour search's 20:1 size limit does not apply
+    const auto c = loadCase(shapeCase(
+        "shapes_wide", "{type: superquadric, exponent: {distribution: uniform, min: 2, max: 50}}"));
+    double mMax = 0;
+    for (const ShapeEntry& e : c->sim.particles.shapes)
+        mMax = std::max(mMax, e.geometry.n1);
+    EXPECT_GT(mMax, 40.0);
+    EXPECT_LE(mMax, 50.0);
+}

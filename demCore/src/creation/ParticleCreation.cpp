@@ -21,7 +21,7 @@ SizeDistribution SizeDistribution::fixed(double diameter) {
     return s;
 }
 
-SizeDistribution SizeDistribution::read(const Dict& d) {
+SizeDistribution SizeDistribution::read(const Dict& d, bool sizes) {
     SizeDistribution s;
     const std::string kind = d.getChoice(
         "distribution", {"fixed", "uniform", "normal", "logNormal", "rosinRammler", "table"});
@@ -65,7 +65,7 @@ SizeDistribution SizeDistribution::read(const Dict& d) {
         s.max_ = *std::max_element(s.sizes_.begin(), s.sizes_.end());
     }
     if (s.min_ > s.max_) d.fail("max", "max >= min");
-    if (s.max_ > 20.0 * s.min_ && kind != "fixed")
+    if (sizes && s.max_ > 20.0 * s.min_ && kind != "fixed")
         d.failHere("size ratio max/min above 20 is outside the tested range of the neighbour "
                    "search");
     d.rejectUnknown();
@@ -219,7 +219,7 @@ SizeDistribution numberOrDistribution(const Dict& d, const std::string& key, dou
                                       double lo, double hi) {
     SizeDistribution s = SizeDistribution::fixed(fallback);
     if (d.isMap(key))
-        s = SizeDistribution::read(d.sub(key));
+        s = SizeDistribution::read(d.sub(key), false);
     else if (d.has(key))
         s = SizeDistribution::fixed(d.getInRange(key, lo, hi));
     if (s.minDiameter() < lo || s.maxDiameter() > hi) {

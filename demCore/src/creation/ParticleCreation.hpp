@@ -16,8 +16,10 @@ class Dict;
 /// A distribution of diameters, sampled by number.
 class SizeDistribution {
   public:
-    /// Reads {distribution: fixed|uniform|normal|logNormal|rosinRammler|table, ...}.
-    static SizeDistribution read(const Dict& d);
+    /// Reads {distribution: fixed|uniform|normal|logNormal|rosinRammler|table, ...}. Diameters
+    /// are held to the neighbour search's tested size ratio (20); other drawn numbers (shape
+    /// exponents, aspect ratios) pass sizes = false.
+    static SizeDistribution read(const Dict& d, bool sizes = true);
     static SizeDistribution fixed(double diameter);
     double sample(std::mt19937_64& rng) const;
     double minDiameter() const { return min_; }
