@@ -121,7 +121,7 @@ HeapAngleFunction::HeapAngleFunction(const std::string& name, const Dict& d)
     : FunctionObject(name, d) {
     axis_ = d.getChoice("axis", {"x", "y"}, "x") == "x" ? 0 : 1;
     settings_.binWidth = d.getPositive("binWidth");
-    settings_.depth = d.getNonNegative("depth", 0.0);
+    depth_ = d.getNonNegative("depth", 0.0);
     const std::vector<double> fit =
         d.has("fitRange") ? d.getDoubleList("fitRange") : std::vector<double>{0.2, 0.8};
     if (fit.size() != 2 || !(fit[0] >= 0 && fit[0] < fit[1] && fit[1] <= 1))
@@ -138,7 +138,7 @@ void HeapAngleFunction::start(const Simulation& sim, const std::filesystem::path
 void HeapAngleFunction::execute(const Simulation& sim) {
     double depth = 0;
     const std::vector<HeapGrain> g = heapGrains(sim.particles, axis_, &depth);
-    if (settings_.depth > 0) depth = settings_.depth;
+    if (depth_ > 0) depth = depth_;
     const HeapProfile h = measureHeap(g, settings_, depth);
     out_ << sim.time() << " " << h.angle << " " << h.angleLeft << " " << h.angleRight << " "
          << h.height << " " << h.packing << " " << h.binsLeft << " " << h.binsRight << "\n";

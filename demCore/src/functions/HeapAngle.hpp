@@ -31,7 +31,6 @@ struct HeapGrain {
 
 struct HeapSettings {
     double binWidth = 0.0; ///< m
-    double depth = 0.0;    ///< extent across the axis (a slot's width); 0: from the grains
     double fitLow = 0.2;   ///< fractions of the heap height between which flanks are fitted
     double fitHigh = 0.8;
 };
@@ -45,6 +44,7 @@ struct HeapProfile {
 };
 
 /// The measurement itself, on plain values (tested directly).
+/// depth: the heap's extent across the axis (a slot's width), m.
 HeapProfile measureHeap(const std::vector<HeapGrain>& grains, const HeapSettings& s, double depth);
 
 /// The store's particles as heap grains along horizontal axis 0 (x) or 1 (y); `depth` gets the
@@ -62,6 +62,7 @@ class HeapAngleFunction final : public FunctionObject {
   private:
     int axis_ = 0;
     HeapSettings settings_;
+    double depth_ = 0.0; ///< as given; 0: the grains' extent across the axis
     std::ofstream out_;
 };
 

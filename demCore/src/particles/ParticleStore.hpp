@@ -51,6 +51,12 @@ struct ParticleStore {
         const ShapeProperties& sp = shapes[static_cast<std::size_t>(shape[i])].properties;
         return sp.principalInertia * (mass[i] / sp.volume);
     }
+    /// radius of the sphere of equal volume: the sphere's own, or the shape's (what effective
+    /// radii R* and overlap statistics use)
+    double equivalentRadius(std::size_t i) const {
+        if (shape[i] < 0) return radius[i];
+        return 0.5 * shapes[static_cast<std::size_t>(shape[i])].properties.equivalentDiameter;
+    }
     std::size_t nOwned() const { return nOwned_; }
 
     /// Appends an owned sphere; returns its index.

@@ -133,13 +133,6 @@ inline ContactBody contactBody(const ParticleStore& p, std::size_t i) {
             p.radius[i]};
 }
 
-/// Radius of the sphere of equal volume (what effective radii and overlap statistics use).
-inline double equivalentRadius(const ParticleStore& p, std::size_t i) {
-    const std::int32_t k = p.shape[i];
-    return k < 0 ? p.radius[i]
-                 : 0.5 * p.shapes[static_cast<std::size_t>(k)].properties.equivalentDiameter;
-}
-
 /// One pair (i, j) with a non-spherical particle whose bounding spheres overlap (list slot k):
 /// narrow phase, then the law with arms from the centres to the contact point.
 template <class Law, bool Energy>
@@ -160,7 +153,7 @@ void shapedPair(PairSweep& s, std::uint32_t i, std::uint32_t j, std::uint32_t k,
     g.overlap = c.overlap;
     g.vRel = p.v[i] + p.omega[i].cross(ai) - p.v[j] - p.omega[j].cross(aj);
     g.omegaRel = p.omega[i] - p.omega[j];
-    const double rei = equivalentRadius(p, i), rej = equivalentRadius(p, j);
+    const double rei = p.equivalentRadius(i), rej = p.equivalentRadius(j);
     g.effRadius = rei * rej / (rei + rej);
     g.effMass = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
     const ContactForce f = evaluateLaw(law, g, s.history[k], s.dt);

@@ -337,7 +337,7 @@ void Simulation::wallContacts() {
                         (point - wall.motion().origin).cross(f.force) + f.rollingTorque;
 
                     ++tl.counter.stats.wallContacts;
-                    tl.counter.count(t.overlap / (2.0 * detail::equivalentRadius(p, i)), f);
+                    tl.counter.count(t.overlap / (2.0 * p.equivalentRadius(i)), f);
                     if (trackEnergy)
                         tl.counter.book(f, {static_cast<std::uint32_t>(i),
                                             -1 - static_cast<std::int32_t>(w), armI, Vec3::Zero(),

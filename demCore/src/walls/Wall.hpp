@@ -34,12 +34,6 @@ inline Vec3 deepestPoint(const ParticleStore& p, std::size_t i, const Vec3& n,
     return p.x[i] + p.q[i] * superquadricSupport(s, p.q[i].conjugate() * Vec3(-n)).point;
 }
 
-/// The radius a flat wall contact reports as R*: the sphere's, or the volume-equivalent one.
-inline double contactRadius(const ParticleStore& p, std::size_t i) {
-    if (p.isSphere(i)) return p.radius[i];
-    return 0.5 * p.shapes[static_cast<std::size_t>(p.shape[i])].properties.equivalentDiameter;
-}
-
 class Wall {
   public:
     Wall(std::string name, int material, Motion motion)

@@ -34,7 +34,7 @@ bool flatTouch(const ParticleStore& p, std::size_t i, const Vec3& o, const Vec3&
     const Vec3 deep = deepestPoint(p, i, n, margin);
     const double overlap = -(deep - o).dot(n);
     if (!(overlap > -margin)) return false;
-    out = {static_cast<std::uint32_t>(i), element, n, overlap, contactRadius(p, i),
+    out = {static_cast<std::uint32_t>(i), element, n, overlap, p.equivalentRadius(i),
            deep + 0.5 * overlap * n};
     return true;
 }
@@ -99,7 +99,7 @@ int CylinderWall::touchesOf(const ParticleStore& p, std::size_t i, WallTouch* ou
         const double overlap = radialOf(deep).norm() - radius_;
         if (overlap > -margin) {
             // concave shell: the effective radius of curvature is 1 / (1/r - 1/R)
-            const double rc = contactRadius(p, i);
+            const double rc = p.equivalentRadius(i);
             const double effR = rc < radius_ ? rc * radius_ / (radius_ - rc) : rc;
             out[n++] = {static_cast<std::uint32_t>(i), 0, Vec3(-outward), overlap, effR,
                         deep - 0.5 * overlap * outward};
