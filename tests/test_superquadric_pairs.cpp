@@ -4,6 +4,7 @@
 // and angular momentum, with equal and opposite forces and no net moment; mixed sphere and
 // superquadric pairs work; the narrow phase reports no failures.
 #include "TestSupport.hpp"
+#include "sim/PairSweep.hpp"
 
 #include <gtest/gtest.h>
 
@@ -116,4 +117,31 @@ TEST(SuperquadricPairs, IsolatedCollisionsConserveMomentum) {
         // and they separated again, moving apart
         EXPECT_GT((p.v[1] - p.v[0]).dot(p.x[1] - p.x[0]), 0.0);
     }
+}
+
+TEST(SuperquadricPairs, PairsKnownApartAreSkippedButNeverMissed) {
+    // A pair found apart by a gap is not examined again until the bodies can have closed it
+    // (PairSweep::travel). Every step, the sweep's verdict must match a cold narrow phase on the
+    // current state: contact starts on the same step, and skips did happen before it.
+    const Superquadric blocky = Superquadric::uniform(0.003, 0.002, 0.0015, 6.0);
+    const Superquadric cyl{Vec3(0.0015, 0.0015, 0.0025), 8.0, 2.0};
+    auto s = pair(&blocky, &cyl, 0.003, 0.0025, 0.5);
+    s->particles.x[1].x() += 1.5e-3; // start further apart: many steps before they meet
+    s->skin = 3e-3;                  // in the list all along (the bounding spheres overlap)
+    s->initialise();
+    const ParticleStore& p = s->particles;
+    std::size_t skipped = 0, touchingSteps = 0, skippedBeforeContact = 0;
+    for (int k = 0; k < 3000; ++k) {
+        s->step();
+        const ShapeContact ref =
+            shapeContact(detail::contactBody(p, 0), detail::contactBody(p, 1), Vec3::Zero());
+        const ContactStats& st = s->contactStats();
+        ASSERT_EQ(st.contacts - st.wallContacts > 0, ref.touching) << "step " << k;
+        skipped += st.shapeSkipped;
+        touchingSteps += ref.touching;
+        if (touchingSteps == 0) skippedBeforeContact = skipped;
+    }
+    EXPECT_GT(touchingSteps, 10u) << "they collided";
+    EXPECT_GT(skippedBeforeContact, 100u) << "the approach was mostly skipped";
+    EXPECT_GT(skipped, skippedBeforeContact) << "and the parting too";
 }

@@ -25,6 +25,20 @@ struct ContactHistory {
     bool carriesState() const { return !(tangentialSpring.array() == 0.0).all(); }
 };
 
+/// What the narrow phase of a pair with a non-spherical particle keeps from one step to the next.
+struct NarrowPhaseHint {
+    /// last contact normal (or separating direction), unit, from the row's particle into the
+    /// other; zero: none (the next search starts cold from the centre line)
+    Vec3 direction = Vec3::Zero();
+    /// the pair is certainly apart while the sweep's travel bound (PairSweep::travel) stays
+    /// below this; 0: not known to be apart
+    double clearUntil = 0.0;
+
+    bool empty() const { return (direction.array() == 0.0).all(); }
+    /// the same pair seen from its other particle
+    NarrowPhaseHint reversed() const { return {-direction, clearUntil}; }
+};
+
 /// Result of one contact law evaluation: the load on i (j receives the opposite), and the pieces
 /// the energy bookkeeping needs.
 struct ContactForce {

@@ -48,6 +48,14 @@ double addSupport(const ContactBody& b, const Vec3& dir, Vec3& p, Trial& t) {
     return s.h;
 }
 
+/// An upper bound of body b's support along the unit world direction dir, with no powers: the
+/// least of its bounding box's and bounding sphere's (a superquadric lies inside both).
+double outerSupport(const ContactBody& b, const Vec3& dir) {
+    if (!b.shape) return b.radius;
+    const Vec3 z = b.shape->halfAxes.cwiseProduct(b.rotation.transpose() * dir);
+    return std::min(std::abs(z.x()) + std::abs(z.y()) + std::abs(z.z()), b.radius);
+}
+
 class Search {
   public:
     Search(const ContactBody& i, const ContactBody& j, const ShapeContactSettings& s)
@@ -200,6 +208,14 @@ ShapeContact shapeContact(const ContactBody& i, const ContactBody& j, const Vec3
     const double gn = guess.norm();
     const Vec3 start = gn > 0.0 ? Vec3(guess / gn) : centreLine;
 
+    // A warm start that separated the bodies last step usually still does: test it on bounds
+    // of the supports first, which needs no powers (most pairs of a dense bed are apart).
+    const double outer = outerSupport(i, start) + outerSupport(j, -start) - d.dot(start);
+    if (outer < 0.0) {
+        c.overlap = outer;
+        c.normal = -start;
+        return c;
+    }
     Search s(i, j, settings);
     bool ok = s.newton(start);
     if (!ok && !s.separated) {

@@ -207,7 +207,8 @@ void writeRestartData(const fs::path& file, const Simulation& sim, const Restart
     o.pod(nl.skin());
     o.vec(nl.referencePositions());
     std::vector<ContactRecordIO> contacts;
-    std::vector<Vec3> hints; // narrow-phase warm starts; empty when all particles are spheres
+    // narrow-phase warm starts; empty when all particles are spheres
+    std::vector<NarrowPhaseHint> hints;
     for (const SavedContact& c : nl.saveContacts(p, &hints)) {
         ContactRecordIO r{c.a, c.b, {}};
         for (int k = 0; k < 3; ++k)
@@ -216,6 +217,7 @@ void writeRestartData(const fs::path& file, const Simulation& sim, const Restart
     }
     o.vec(contacts);
     o.vec(hints);
+    o.pod(nl.hintTravel());
     std::vector<WallRecord> wr;
     for (const SavedWallContact& c : sim.wallContactList().saveContacts()) {
         WallRecord r{c.particle, c.wall, c.element, {}};
@@ -297,7 +299,8 @@ void readRestart(const fs::path& file, Simulation& sim, RestartExtras& extras) {
     const double skin = in.pod<double>();
     const auto xRef = in.vec<Vec3>();
     const auto contacts = in.vec<ContactRecordIO>();
-    const auto hints = in.vec<Vec3>();
+    const auto hints = in.vec<NarrowPhaseHint>();
+    const double hintTravel = in.pod<double>();
     sim.neighbourList().buildFrom(sim.particles, xRef, skin);
     std::vector<SavedContact> saved;
     for (const auto& c : contacts) {
@@ -306,6 +309,7 @@ void readRestart(const fs::path& file, Simulation& sim, RestartExtras& extras) {
         saved.push_back(s);
     }
     sim.neighbourList().restoreContacts(sim.particles, saved, hints);
+    sim.neighbourList().hintTravel() = hintTravel;
 
     // wall contacts: candidates are found again below, once the walls are in place
     std::vector<SavedWallContact> wallSaved;

@@ -45,7 +45,7 @@ void NeighbourList::buildFrom(const ParticleStore& p, const std::vector<Vec3>& r
     // the old list stays alive until its history has moved onto the new one
     std::vector<std::uint32_t> oldOffset, oldNeighbour;
     std::vector<ContactHistory> oldHistory;
-    std::vector<Vec3> oldHints;
+    std::vector<NarrowPhaseHint> oldHints;
     std::vector<ParticleId> oldIds;
     oldOffset.swap(offset_);
     oldNeighbour.swap(neighbour_);
@@ -58,7 +58,7 @@ void NeighbourList::buildFrom(const ParticleStore& p, const std::vector<Vec3>& r
     buildPairs(p, refPositions);
     history_.assign(neighbour_.size(), ContactHistory{});
     // contact directions only where the narrow phase needs them (some particle is not a sphere)
-    if (!p.shapes.empty()) hint_.assign(neighbour_.size(), Vec3::Zero());
+    if (!p.shapes.empty()) hint_.assign(neighbour_.size(), NarrowPhaseHint{});
     if (!oldHistory.empty()) carryHistory(p, oldOffset, oldNeighbour, oldHistory, oldHints, oldIds);
     idOf_ = p.id;
     ++builds_;
@@ -68,7 +68,7 @@ void NeighbourList::carryHistory(const ParticleStore& p,
                                  const std::vector<std::uint32_t>& oldOffset,
                                  const std::vector<std::uint32_t>& oldNeighbour,
                                  const std::vector<ContactHistory>& oldHistory,
-                                 const std::vector<Vec3>& oldHints,
+                                 const std::vector<NarrowPhaseHint>& oldHints,
                                  const std::vector<ParticleId>& oldIds) {
     // Where each particle was in the old list: the same place unless particles were re-ordered,
     // added or removed since; then found by id.
@@ -109,7 +109,7 @@ void NeighbourList::carryHistory(const ParticleStore& p,
             } else if (const std::uint32_t r = find(oj, oi); r != kNone) {
                 // listed the other way round: both are directed quantities
                 history_[k].tangentialSpring = -oldHistory[r].tangentialSpring;
-                if (hints) hint_[k] = -oldHints[r];
+                if (hints) hint_[k] = oldHints[r].reversed();
             }
         }
     }
@@ -235,24 +235,24 @@ bool NeighbourList::needsRebuild(const ParticleStore& p) const {
 }
 
 std::vector<SavedContact> NeighbourList::saveContacts(const ParticleStore& p,
-                                                      std::vector<Vec3>* hints) const {
+                                                      std::vector<NarrowPhaseHint>* hints) const {
     std::vector<SavedContact> out;
     const bool withHints = hint_.size() == history_.size() && !hint_.empty();
     if (hints) hints->clear();
     for (std::size_t i = 0; i + 1 < offset_.size(); ++i)
         for (std::uint32_t k = offset_[i]; k < offset_[i + 1]; ++k) {
-            const bool hinted = withHints && !(hint_[k].array() == 0.0).all();
+            const bool hinted = withHints && !hint_[k].empty();
             if (!history_[k].carriesState() && !hinted) continue;
             const ParticleId a = p.id[i], b = p.id[neighbour_[k]];
             const PairKey key = makeKey(a, b);
             out.push_back({key.a, key.b, oriented(history_[k], a, b)});
-            if (hints && withHints) hints->push_back(a < b ? hint_[k] : Vec3(-hint_[k]));
+            if (hints && withHints) hints->push_back(a < b ? hint_[k] : hint_[k].reversed());
         }
     return out;
 }
 
 void NeighbourList::restoreContacts(const ParticleStore& p, const std::vector<SavedContact>& saved,
-                                    const std::vector<Vec3>& hints) {
+                                    const std::vector<NarrowPhaseHint>& hints) {
     // saved index by key; the hint of saved[s] is hints[s] when there are hints
     std::vector<std::pair<PairKey, std::size_t>> byKey;
     byKey.reserve(saved.size());
@@ -271,8 +271,8 @@ void NeighbourList::restoreContacts(const ParticleStore& p, const std::vector<Sa
             const ParticleId a = p.id[i], b = p.id[neighbour_[k]];
             history_[k] = found ? oriented(saved[it->second].history, a, b) : ContactHistory{};
             if (withHints) {
-                const Vec3 h = found ? hints[it->second] : Vec3::Zero();
-                hint_[k] = a < b ? h : Vec3(-h);
+                const NarrowPhaseHint h = found ? hints[it->second] : NarrowPhaseHint{};
+                hint_[k] = a < b ? h : h.reversed();
             }
         }
 }

@@ -43,22 +43,26 @@ class NeighbourList {
     const std::vector<std::uint32_t>& offsets() const { return offset_; }
     const std::vector<std::uint32_t>& neighbours() const { return neighbour_; }
     std::vector<ContactHistory>& history() { return history_; }
-    /// Per pair, the last contact direction found by the narrow phase (unit, from the row's
-    /// particle into the other; zero: none yet), the warm start of the next step. Empty unless
-    /// some particle is not a sphere. Carried across rebuilds and restarts with the history, so
-    /// a restarted run continues bit for bit.
-    std::vector<Vec3>& contactHints() { return hint_; }
+    /// Per pair, what the narrow phase keeps between steps (its last direction, the warm start
+    /// of the next step, and how long the pair is known to stay apart). Empty unless some
+    /// particle is not a sphere. Carried across rebuilds and restarts with the history, so a
+    /// restarted run continues bit for bit.
+    std::vector<NarrowPhaseHint>& contactHints() { return hint_; }
+    /// The clock the hints' clearUntil refer to: a running bound on how far any two bodies can
+    /// have moved towards each other (the sweep advances it every step; see PairSweep::travel).
+    double& hintTravel() { return hintTravel_; }
+    double hintTravel() const { return hintTravel_; }
     const std::vector<Vec3>& referencePositions() const { return xRef_; }
     double skin() const { return skin_; }
 
     /// Histories of touching pairs and narrow-phase directions, by id (for restarts).
-    /// `hints`, if given, gets the narrow-phase direction of each (from a into b; zero: none),
-    /// in the same order; it stays empty when every particle is a sphere.
+    /// `hints`, if given, gets the narrow-phase hint of each (direction from a into b), in the
+    /// same order; it stays empty when every particle is a sphere.
     std::vector<SavedContact> saveContacts(const ParticleStore& p,
-                                           std::vector<Vec3>* hints = nullptr) const;
+                                           std::vector<NarrowPhaseHint>* hints = nullptr) const;
     /// Puts saved histories back onto the current pairs.
     void restoreContacts(const ParticleStore& p, const std::vector<SavedContact>& saved,
-                         const std::vector<Vec3>& hints = {});
+                         const std::vector<NarrowPhaseHint>& hints = {});
 
   private:
     void buildPairs(const ParticleStore& p, const std::vector<Vec3>& pos);
@@ -66,12 +70,14 @@ class NeighbourList {
     void carryHistory(const ParticleStore& p, const std::vector<std::uint32_t>& oldOffset,
                       const std::vector<std::uint32_t>& oldNeighbour,
                       const std::vector<ContactHistory>& oldHistory,
-                      const std::vector<Vec3>& oldHints, const std::vector<ParticleId>& oldIds);
+                      const std::vector<NarrowPhaseHint>& oldHints,
+                      const std::vector<ParticleId>& oldIds);
 
     std::vector<std::uint32_t> offset_;
     std::vector<std::uint32_t> neighbour_;
     std::vector<ContactHistory> history_;
-    std::vector<Vec3> hint_;
+    std::vector<NarrowPhaseHint> hint_;
+    double hintTravel_ = 0.0;
     std::vector<Vec3> xRef_;
     std::vector<ParticleId> idOf_; ///< ids at the last build, to re-key history
     double skin_ = 0.0;

@@ -6,18 +6,35 @@ namespace dem {
 
 namespace {
 
+/// sin and cos of x. Per-step turns are tiny (|x| << 0.1), where a short series is exact to
+/// round-off and much cheaper than the library's sincos; larger angles go to the library.
+void sinCos(double x, double& s, double& c) {
+    if (std::abs(x) < 0.1) {
+        // Taylor series to x^9 and x^10: what is left is below 1e-17 relative for |x| < 0.1
+        const double x2 = x * x;
+        s = x *
+            (1.0 + x2 * (-1.0 / 6 + x2 * (1.0 / 120 + x2 * (-1.0 / 5040 + x2 * (1.0 / 362880)))));
+        c = 1.0 + x2 * (-0.5 + x2 * (1.0 / 24 + x2 * (-1.0 / 720 +
+                                                      x2 * (1.0 / 40320 - x2 * (1.0 / 3628800)))));
+    } else {
+        s = std::sin(x), c = std::cos(x);
+    }
+}
+
 /// Exact flow of the part L_k^2 / 2 I_k over h: the body turns about its own axis k at rate
 /// L_k / I_k; seen from the body, the other two components of L turn the opposite way.
 void turnAboutBodyAxis(int k, Quat& q, Vec3& Lb, const Vec3& I, double h) {
     const double phi = Lb[k] / I[k] * h;
-    const double c = std::cos(phi), s = std::sin(phi);
+    double sh, ch; // of the half angle, which the quaternion needs; the full one follows
+    sinCos(0.5 * phi, sh, ch);
+    const double c = 1.0 - 2.0 * sh * sh, s = 2.0 * sh * ch;
     const int u = (k + 1) % 3, v = (k + 2) % 3;
     const double lu = Lb[u], lv = Lb[v];
     Lb[u] = c * lu + s * lv;
     Lb[v] = -s * lu + c * lv;
     Vec3 axis = Vec3::Zero();
-    axis[k] = std::sin(0.5 * phi);
-    q = q * Quat(std::cos(0.5 * phi), axis.x(), axis.y(), axis.z());
+    axis[k] = sh;
+    q = q * Quat(ch, axis.x(), axis.y(), axis.z());
 }
 
 } // namespace

@@ -28,8 +28,10 @@ DualNorm2 dualNorm2(double q, double u, double v, double cap) {
     } else {
         // scaled by the larger so that the powers neither overflow nor underflow. The gradient
         // needs no further power: ru^(q-1) = pu N / (u (pu + pv)) with pu = (u/top)^q.
-        const double pu = u > 0.0 ? std::exp2(q * std::log2(u / top)) : 0.0;
-        const double pv = v > 0.0 ? std::exp2(q * std::log2(v / top)) : 0.0;
+        auto power = [&](double x) {
+            return x == top ? 1.0 : x > 0.0 ? std::exp2(q * std::log2(x / top)) : 0.0;
+        };
+        const double pu = power(u), pv = power(v);
         const double sum = pu + pv;
         r.value = top * std::exp2(std::log2(sum) / q);
         const double k = r.value / sum;
@@ -75,10 +77,13 @@ SupportValue oneExponentSupport(const Vec3& ax, const Vec3& z, double q, double 
         for (int a = 0; a < 3; ++a)
             g[a] = w[a] / h, t[a] = 1.0;
     } else {
-        // powers as exp2(q log2 x): cheaper than pow, and as accurate for x in (0, 1]
+        // powers as exp2(q log2 x): cheaper than pow, and as accurate for x in (0, 1]; the
+        // largest component's is 1
         double P[3], sum = 0.0;
         for (int a = 0; a < 3; ++a)
-            sum += (P[a] = w[a] > 0.0 ? std::exp2(q * std::log2(w[a] / top)) : 0.0);
+            sum += (P[a] = w[a] == top  ? 1.0
+                           : w[a] > 0.0 ? std::exp2(q * std::log2(w[a] / top))
+                                        : 0.0);
         h = top * std::exp2(std::log2(sum) / q);
         const double k = h / sum;
         for (int a = 0; a < 3; ++a)

@@ -34,6 +34,7 @@ struct ContactStats {
     double elasticEnergy = 0.0; ///< stored in all springs
     // narrow phase of pairs with a non-spherical particle (bounding spheres overlapping)
     std::size_t shapePairs = 0;       ///< pairs examined
+    std::size_t shapeSkipped = 0;     ///< pairs known to be still apart, not examined
     std::size_t shapeEvaluations = 0; ///< support-function evaluations they took
     std::size_t shapeFallbacks = 0;   ///< pairs where Newton stalled and the fallback ran
     std::size_t shapeUnresolved = 0;  ///< pairs where neither converged
@@ -46,6 +47,7 @@ struct ContactStats {
         maxOverlap = std::max(maxOverlap, c.maxOverlap);
         elasticEnergy += c.elasticEnergy;
         shapePairs += c.shapePairs;
+        shapeSkipped += c.shapeSkipped;
         shapeEvaluations += c.shapeEvaluations;
         shapeFallbacks += c.shapeFallbacks;
         shapeUnresolved += c.shapeUnresolved;
@@ -104,9 +106,13 @@ struct PairSweep {
     Vec3* force; ///< this thread's buffers
     Vec3* torque;
     ContactCounter& counter;
-    /// beside each pair, the narrow phase's last direction (NeighbourList::contactHints);
-    /// nullptr when every particle is a sphere
-    Vec3* hint = nullptr;
+    /// beside each pair, what the narrow phase keeps between steps
+    /// (NeighbourList::contactHints); nullptr when every particle is a sphere
+    NarrowPhaseHint* hint = nullptr;
+    /// NeighbourList::hintTravel: a running bound on how far any two bodies can have closed on
+    /// each other since the start. A pair found apart by a gap G at travel T stays apart while
+    /// the travel is below T + G, and is not examined again until then.
+    double travel = 0.0;
     ShapeContactSettings shapeSettings{};
 };
 
@@ -138,11 +144,17 @@ inline ContactBody contactBody(const ParticleStore& p, std::size_t i) {
 template <class Law, bool Energy>
 void shapedPair(PairSweep& s, std::uint32_t i, std::uint32_t j, std::uint32_t k, const Law& law,
                 Vec3& Fi, Vec3& Ti) {
+    NarrowPhaseHint& hint = s.hint[k];
+    if (hint.clearUntil > s.travel) { // still certainly apart
+        ++s.counter.stats.shapeSkipped;
+        return;
+    }
     const ParticleStore& p = s.p;
     const ShapeContact c =
-        shapeContact(contactBody(p, i), contactBody(p, j), s.hint[k], s.shapeSettings);
+        shapeContact(contactBody(p, i), contactBody(p, j), hint.direction, s.shapeSettings);
     s.counter.countShape(c);
-    s.hint[k] = -c.normal; // the optimum, or the separating direction: next step's start
+    hint.direction = -c.normal; // the optimum, or the separating direction: next step's start
+    hint.clearUntil = c.touching ? 0.0 : s.travel - c.overlap; // apart: overlap is minus a gap
     if (!c.touching) {
         s.history[k].tangentialSpring.setZero();
         return;
@@ -198,7 +210,10 @@ template <class Law, bool Energy, bool Shapes> void sweepPairsImpl(PairSweep& s)
                 m += t;
                 // apart: the next touch starts fresh (a multiply, not a branch)
                 s.history[k].tangentialSpring *= static_cast<double>(t);
-                if constexpr (Shapes) s.hint[k] *= static_cast<double>(t);
+                if constexpr (Shapes) {
+                    s.hint[k].direction *= static_cast<double>(t);
+                    s.hint[k].clearUntil *= static_cast<double>(t);
+                }
             }
             for (unsigned c = 0; c < m; ++c) {
                 const std::uint32_t k = touching[c];

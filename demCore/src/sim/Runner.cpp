@@ -74,10 +74,10 @@ int runCase(Case& c, const RunOptions& opt) {
     double overlapSteps = extras.count("overlapSteps") ? extras["overlapSteps"] : 0.0;
     double overlapMax = extras.count("overlapMax") ? extras["overlapMax"] : 0.0;
     // narrow-phase counts of pairs with a non-sphere, over the whole run (restarts included)
-    const char* shapeKeys[4] = {"shapePairs", "shapeEvaluations", "shapeFallbacks",
-                                "shapeUnresolved"};
-    double shapeCount[4] = {0, 0, 0, 0};
-    for (int k = 0; k < 4; ++k)
+    const char* shapeKeys[5] = {"shapePairs", "shapeEvaluations", "shapeFallbacks",
+                                "shapeUnresolved", "shapeSkipped"};
+    double shapeCount[5] = {0, 0, 0, 0, 0};
+    for (int k = 0; k < 5; ++k)
         if (extras.count(shapeKeys[k])) shapeCount[k] = extras[shapeKeys[k]];
 
     SnapshotWriter snaps(c.dir / "particles");
@@ -120,7 +120,7 @@ int runCase(Case& c, const RunOptions& opt) {
         extras["overlapSum"] = overlapSum;
         extras["overlapSteps"] = overlapSteps;
         extras["overlapMax"] = overlapMax;
-        for (int k = 0; k < 4; ++k)
+        for (int k = 0; k < 5; ++k)
             extras[shapeKeys[k]] = shapeCount[k];
         writeRestart(c.dir / "restart", sim, extras);
     };
@@ -137,6 +137,7 @@ int runCase(Case& c, const RunOptions& opt) {
         shapeCount[1] += double(st.shapeEvaluations);
         shapeCount[2] += double(st.shapeFallbacks);
         shapeCount[3] += double(st.shapeUnresolved);
+        shapeCount[4] += double(st.shapeSkipped);
         for (auto& f : rc.functions)
             f->maybeExecute(sim);
         const double t = sim.time();
@@ -204,10 +205,12 @@ int runCase(Case& c, const RunOptions& opt) {
             << steps * sim.particles.size() / std::max(wallS, 1e-9) << " particle-steps/s)\n"
             << "  overlap      mean " << meanOverlapPct << " %, max " << 100 * overlapMax
             << " % of diameter\n";
-        if (shapeCount[0] > 0)
-            log << "  narrow phase " << shapeCount[0] << " pair-steps with a non-sphere, "
-                << shapeCount[1] / shapeCount[0] << " support evaluations each, " << shapeCount[2]
-                << " fell back, " << shapeCount[3] << " unresolved\n";
+        if (shapeCount[0] + shapeCount[4] > 0)
+            log << "  narrow phase " << shapeCount[0] + shapeCount[4]
+                << " pair-steps with a non-sphere, " << shapeCount[4] << " of them known apart, "
+                << shapeCount[1] / std::max(shapeCount[0], 1.0)
+                << " support evaluations per pair examined, " << shapeCount[2] << " fell back, "
+                << shapeCount[3] << " unresolved\n";
         const EnergyBudget e = sim.energy();
         log << "  energy       kinetic " << e.translational + e.rotational << " J";
         if (sim.trackEnergy)

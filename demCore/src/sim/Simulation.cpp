@@ -110,6 +110,7 @@ void Simulation::step() {
         }
     }
 
+    if (!nlist_.contactHints().empty()) advanceHintTravel();
     time_ += dt;
     ++step_;
     for (auto& w : walls)
@@ -127,6 +128,23 @@ void Simulation::step() {
     }
 
     if (trackEnergy) bookEnergy();
+}
+
+void Simulation::advanceHintTravel() {
+    // How far two bodies can have closed on each other in the drift just done: each moved by
+    // |v| dt and turned by |w| dt, which shifts its support function by at most R_b |w| dt
+    // (R_b its bounding radius). The fastest body bounds every pair; the factor 2 covers the
+    // difference between these velocities and the ones the drift used.
+    const ParticleStore& p = particles;
+    const std::size_t n = p.nOwned();
+    double v2 = 0.0, w2 = 0.0;
+#pragma omp parallel for schedule(static) num_threads(nThreads_) reduction(max : v2, w2)
+    for (std::size_t i = 0; i < n; ++i) {
+        v2 = std::max(v2, p.v[i].squaredNorm());
+        if (!p.isSphere(i)) // a sphere's support does not change as it turns
+            w2 = std::max(w2, p.radius[i] * p.radius[i] * p.omega[i].squaredNorm());
+    }
+    nlist_.hintTravel() += 2.0 * 2.0 * dt * (std::sqrt(v2) + std::sqrt(w2));
 }
 
 void Simulation::computeForces() {
@@ -265,7 +283,8 @@ void Simulation::pairContacts() {
                         F,
                         T,
                         tl.counter,
-                        nlist_.contactHints().empty() ? nullptr : nlist_.contactHints().data()};
+                        nlist_.contactHints().empty() ? nullptr : nlist_.contactHints().data(),
+                        nlist_.hintTravel()};
         kernel_(sweep);
         // implicit barrier at the end of the kernel's loop: all buffers complete; sum them
         if (nThreads > 1) {

@@ -127,6 +127,8 @@ class Simulation {
   private:
     void computeForces();
     void sortByCell();
+    /// Advances the neighbour list's hint clock by this step's motion bound (non-spheres only).
+    void advanceHintTravel();
     void pairContacts();
     void wallContacts();
     void bookEnergy();
