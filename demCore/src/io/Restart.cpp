@@ -121,6 +121,7 @@ struct WallRecord {
     ParticleId particle;
     std::int32_t wall, element;
     double spring[3];
+    double normal[3];
 };
 
 struct ContactRecordIO {
@@ -220,9 +221,9 @@ void writeRestartData(const fs::path& file, const Simulation& sim, const Restart
     o.pod(nl.hintTravel());
     std::vector<WallRecord> wr;
     for (const SavedWallContact& c : sim.wallContactList().saveContacts()) {
-        WallRecord r{c.particle, c.wall, c.element, {}};
+        WallRecord r{c.particle, c.wall, c.element, {}, {}};
         for (int k = 0; k < 3; ++k)
-            r.spring[k] = c.history.tangentialSpring[k];
+            r.spring[k] = c.history.tangentialSpring[k], r.normal[k] = c.normal[k];
         wr.push_back(r);
     }
     o.vec(wr);
@@ -314,8 +315,11 @@ void readRestart(const fs::path& file, Simulation& sim, RestartExtras& extras) {
     // wall contacts: candidates are found again below, once the walls are in place
     std::vector<SavedWallContact> wallSaved;
     for (const auto& r : in.vec<WallRecord>())
-        wallSaved.push_back(
-            {r.particle, r.wall, r.element, {Vec3(r.spring[0], r.spring[1], r.spring[2])}});
+        wallSaved.push_back({r.particle,
+                             r.wall,
+                             r.element,
+                             {Vec3(r.spring[0], r.spring[1], r.spring[2])},
+                             Vec3(r.normal[0], r.normal[1], r.normal[2])});
     sim.tally() = in.pod<EnergyTally>();
     sim.setLastSortStep(in.pod<std::int64_t>());
     const auto stats = in.pod<ContactStats>();

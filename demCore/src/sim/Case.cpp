@@ -3,7 +3,12 @@
 #include "contact/ContactLaw.hpp"
 #include "core/Error.hpp"
 #include "creation/ParticleCreation.hpp"
+#include "geometry/MillGeometry.hpp"
 #include "io/Dict.hpp"
+#include "walls/MeshWall.hpp"
+#include "walls/StlFile.hpp"
+
+#include <iostream>
 
 #include <algorithm>
 #include <cmath>
@@ -51,21 +56,33 @@ int materialRef(const Dict& d, const std::string& key, const Simulation& sim) {
     return k;
 }
 
+/// A number, or three numbers (one per axis).
+Vec3 getScalarOrVec3(const Dict& d, const std::string& key, const Vec3& fallback) {
+    if (!d.has(key)) return fallback;
+    if (d.isList(key)) return d.getVec3(key);
+    const double v = d.getDouble(key);
+    return Vec3(v, v, v);
+}
+
+/// The wall's motion. defRadius > 0: a drum (cylinder or mill) of that radius, which turns
+/// about its own axis (defOrigin, defAxis) and has a critical speed; ownAxisOnly: a cylinder wall,
+/// which may only turn about its own axis (its shape stays put that way).
 Motion readMotion(const Dict& w, const Vec3& defOrigin, const Vec3& defAxis, double defRadius,
-                  const Simulation& sim, double meanRadius) {
+                  const Simulation& sim, double meanRadius, bool ownAxisOnly = false) {
     Motion m;
     if (!w.has("motion")) return m;
     const Dict d = w.sub("motion");
-    const std::string type = d.getChoice("type", {"static", "rotation"});
+    const std::string type =
+        ownAxisOnly ? d.getChoice("type", {"static", "rotation"})
+                    : d.getChoice("type", {"static", "rotation", "vibration", "translation"});
+    m.origin = defOrigin;
     if (type == "rotation") {
         m.kind = Motion::Kind::Rotation;
-        // a drum turns about its own axis: its shape only stays put that way
-        const bool ownAxis = defRadius > 0;
-        if (ownAxis && (d.has("origin") || d.has("axis")))
+        if (ownAxisOnly && (d.has("origin") || d.has("axis")))
             d.fail(d.has("origin") ? "origin" : "axis",
                    "no 'origin' or 'axis' for a cylinder wall: it rotates about its own axis");
-        m.origin = ownAxis ? defOrigin : d.getVec3("origin", defOrigin);
-        const Vec3 axis = ownAxis ? defAxis : d.getVec3("axis", defAxis);
+        m.origin = d.getVec3("origin", defOrigin);
+        const Vec3 axis = d.getVec3("axis", defAxis);
         if (!(axis.norm() > 0)) d.fail("axis", "a non-zero direction");
         m.axis = axis.normalized();
         d.requireOneOf({"rpm", "criticalSpeedFraction"},
@@ -75,24 +92,114 @@ Motion readMotion(const Dict& w, const Vec3& defOrigin, const Vec3& defAxis, dou
         } else {
             if (!(defRadius > 0))
                 d.fail("criticalSpeedFraction",
-                       "a cylinder wall (only a drum has a critical speed)");
+                       "a cylinder or mill wall (only a drum has a critical speed)");
             // centrifuging speed of a particle of mean size touching the shell
             const double g = sim.gravity.norm();
             const double wc = std::sqrt(g / (defRadius - meanRadius));
             m.omega = d.getPositive("criticalSpeedFraction") * wc;
         }
+    } else if (type == "vibration") {
+        m.kind = Motion::Kind::Vibration;
+        m.frequency = d.getPositive("frequency");
+        // amplitude: three numbers (per axis), or one along 'direction'
+        if (d.has("direction")) {
+            const Vec3 dir = d.getVec3("direction");
+            if (!(dir.norm() > 0)) d.fail("direction", "a non-zero direction");
+            if (d.isList("amplitude"))
+                d.fail("amplitude", "one number (the amplitude along 'direction')");
+            m.amplitude = d.getPositive("amplitude") * dir.normalized();
+        } else {
+            if (!d.isList("amplitude"))
+                d.fail("amplitude", "[ax, ay, az] in m (or one number with a 'direction')");
+            m.amplitude = d.getVec3("amplitude");
+        }
+        m.phase = getScalarOrVec3(d, "phase", Vec3::Zero()) * (kPi / 180.0);
+        // a vibrating wall turns about nothing; torques are taken about its moving origin
+        m.origin = d.getVec3("origin", defOrigin);
+    } else if (type == "translation") {
+        m.kind = Motion::Kind::Translation;
+        m.velocity = d.getVec3("velocity");
     }
     d.rejectUnknown();
     return m;
 }
 
-void readWalls(const Dict& root, Simulation& sim, double meanRadius) {
+/// Scale (number or per axis), then rotation {axis, angle in degrees} about the origin, then
+/// translation, as given under 'transform' (for meshes read from files).
+void applyTransform(const Dict& w, std::vector<Triangle>& tris) {
+    if (!w.has("transform")) return;
+    const Dict t = w.sub("transform");
+    const Vec3 scale = getScalarOrVec3(t, "scale", Vec3::Ones());
+    if (!(scale.minCoeff() > 0)) t.fail("scale", "positive factors");
+    Mat3 R = Mat3::Identity();
+    if (t.has("rotate")) {
+        const Dict r = t.sub("rotate");
+        const Vec3 axis = r.getVec3("axis");
+        if (!(axis.norm() > 0)) r.fail("axis", "a non-zero direction");
+        R = Eigen::AngleAxisd(r.getDouble("angle") * kPi / 180.0, axis.normalized())
+                .toRotationMatrix();
+        r.rejectUnknown();
+    }
+    const Vec3 shift = t.getVec3("translate", Vec3::Zero());
+    t.rejectUnknown();
+    for (Triangle& tri : tris)
+        for (Vec3& v : tri)
+            v = R * v.cwiseProduct(scale) + shift;
+}
+
+MillSpec readMill(const Dict& w) {
+    MillSpec m;
+    m.diameter = w.getPositive("diameter");
+    m.length = w.getPositive("length");
+    m.centre = w.getVec3("centre", Vec3::Zero());
+    const Vec3 axis = w.getVec3("axis", Vec3::UnitX());
+    if (!(axis.norm() > 0)) w.fail("axis", "a non-zero direction");
+    m.axis = axis.normalized();
+    m.endWalls = w.getBool("endWalls", true);
+    m.segments = static_cast<int>(w.getInt("segments", 96));
+    if (m.segments < 12) w.fail("segments", "at least 12 facets around the shell");
+    if (w.has("lifters")) {
+        const Dict l = w.sub("lifters");
+        m.lifters.count = static_cast<int>(l.getInt("count"));
+        if (m.lifters.count < 0) l.fail("count", "a number of lifters >= 0");
+        m.lifters.height = l.getPositive("height");
+        if (!(m.lifters.height < 0.5 * m.diameter))
+            l.fail("height", "a height below the mill's radius");
+        m.lifters.topWidth = l.getNonNegative("topWidth", 0.0);
+        m.lifters.faceAngle = l.getInRange("faceAngle", -79.0, 79.0, 0.0);
+        l.rejectUnknown();
+        if (m.lifters.count > 0 &&
+            2.0 * std::asin(std::min(1.0, 0.5 * lifterBaseWidth(m) / (0.5 * m.diameter))) *
+                    m.lifters.count >=
+                2.0 * kPi)
+            l.fail("count", "lifters that fit around the shell (their bases overlap)");
+    }
+    return m;
+}
+
+/// A mesh wall from triangles: checks the mesh (warnings name triangles), writes it as STL if
+/// asked ('writeStl', relative to the case), and places it under its motion.
+void addMeshWall(const Dict& w, Simulation& sim, const fs::path& caseDir, const std::string& name,
+                 int mat, std::vector<Triangle> tris, const Motion& motion) {
+    TriangleMesh mesh(tris);
+    for (const std::string& line : mesh.check().warnings("wall '" + name + "'"))
+        std::cerr << "Warning: " << line << "\n";
+    if (w.has("writeStl")) {
+        fs::path f = w.getString("writeStl");
+        if (f.is_relative()) f = caseDir / f;
+        if (!f.parent_path().empty()) fs::create_directories(f.parent_path());
+        writeStl(f, tris, false, name);
+    }
+    sim.walls.push_back(std::make_unique<MeshWall>(name, mat, motion, std::move(mesh)));
+}
+
+void readWalls(const Dict& root, Simulation& sim, double meanRadius, const fs::path& caseDir) {
     if (!root.has("walls")) return;
     std::set<std::string> names;
     for (const Dict& w : root.list("walls")) {
         const std::string name = w.getString("name");
         if (!names.insert(name).second) w.fail("name", "a name not used by another wall");
-        const std::string type = w.getChoice("type", {"plane", "box", "cylinder"});
+        const std::string type = w.getChoice("type", {"plane", "box", "cylinder", "mesh", "mill"});
         const int mat = materialRef(w, "material", sim);
         if (type == "plane") {
             const Vec3 pt = w.getVec3("point");
@@ -104,16 +211,33 @@ void readWalls(const Dict& root, Simulation& sim, double meanRadius) {
             const Vec3 lo = w.getVec3("min"), hi = w.getVec3("max");
             if (!((hi - lo).minCoeff() > 0)) w.fail("max", "max > min in every direction");
             sim.walls.push_back(std::make_unique<BoxWall>(name, mat, lo, hi));
-        } else {
+        } else if (type == "cylinder") {
             const Vec3 base = w.getVec3("base");
             const Vec3 axis = w.getVec3("axis");
             if (!(axis.norm() > 0)) w.fail("axis", "a non-zero direction");
             const double radius = w.getPositive("radius");
             const double length = w.getPositive("length");
             const bool capped = w.getBool("capped", true);
-            const Motion m = readMotion(w, base, axis.normalized(), radius, sim, meanRadius);
+            const Motion m = readMotion(w, base, axis.normalized(), radius, sim, meanRadius, true);
             sim.walls.push_back(
                 std::make_unique<CylinderWall>(name, mat, m, base, axis, radius, length, capped));
+        } else if (type == "mesh") {
+            fs::path f = w.getString("file");
+            if (f.is_relative()) f = caseDir / f;
+            std::vector<Triangle> tris;
+            try {
+                tris = readStl(f);
+            } catch (const CaseError& e) {
+                w.fail("file", std::string("an STL file (ASCII or binary): ") + e.what());
+            }
+            applyTransform(w, tris);
+            const Motion m = readMotion(w, Vec3::Zero(), Vec3::UnitZ(), 0.0, sim, meanRadius);
+            addMeshWall(w, sim, caseDir, name, mat, std::move(tris), m);
+        } else { // mill
+            const MillSpec spec = readMill(w);
+            const Motion m =
+                readMotion(w, spec.centre, spec.axis, 0.5 * spec.diameter, sim, meanRadius);
+            addMeshWall(w, sim, caseDir, name, mat, millTriangles(spec), m);
         }
         w.rejectUnknown();
     }
@@ -295,7 +419,15 @@ std::unique_ptr<Case> loadCase(const fs::path& caseDir) {
     for (double r : sim.particles.radius)
         meanR += r;
     if (!sim.particles.radius.empty()) meanR /= static_cast<double>(sim.particles.radius.size());
-    readWalls(root, sim, meanR);
+    readWalls(root, sim, meanR, caseDir);
+    // the mesh contact handles spheres; superquadrics against meshes are not done yet
+    const bool anyMesh = std::any_of(sim.walls.begin(), sim.walls.end(),
+                                     [](const auto& w) { return w->kind() == "mesh"; });
+    if (anyMesh && !sim.particles.shapes.empty())
+        throw CaseError(c->file.string() +
+                        ": walls: mesh and mill walls take spherical particles " +
+                        "only so far (this case has superquadrics); use plane, box or cylinder " +
+                        "walls with superquadrics");
     readInteractions(root, sim);
     checkInteractionsComplete(root, sim);
 

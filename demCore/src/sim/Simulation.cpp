@@ -298,6 +298,38 @@ void Simulation::pairContacts() {
     }
 }
 
+namespace {
+
+/// Which touch of the last step each of this step's touches continues (-1: a new one): the same
+/// element; on walls whose elements form one surface (meshes), else the unclaimed last touch whose
+/// normal is nearest (within 25 degrees), so that a contact sliding onto the next triangle, or
+/// over an edge, keeps its tangential spring.
+std::array<int, Wall::kMaxTouches> matchTouches(const Wall& wall, const WallTouch* touch, int nt,
+                                                const WallCandidate& wc) {
+    std::array<int, Wall::kMaxTouches> from;
+    from.fill(-1);
+    bool claimed[Wall::kMaxTouches] = {};
+    for (int k = 0; k < nt; ++k)
+        for (int o = 0; o < Wall::kMaxTouches; ++o)
+            if (!claimed[o] && wc.touch[o].element == touch[k].element) {
+                from[k] = o, claimed[o] = true;
+                break;
+            }
+    if (!wall.historyFollowsSurface()) return from;
+    for (int k = 0; k < nt; ++k) {
+        if (from[k] >= 0) continue;
+        double best = 0.9; // cos 25 degrees
+        for (int o = 0; o < Wall::kMaxTouches; ++o)
+            if (!claimed[o] && wc.touch[o].element >= 0 &&
+                wc.touch[o].normal.dot(touch[k].normal) > best)
+                best = wc.touch[o].normal.dot(touch[k].normal), from[k] = o;
+        if (from[k] >= 0) claimed[from[k]] = true;
+    }
+    return from;
+}
+
+} // namespace
+
 void Simulation::wallContacts() {
     // Parallel over the particles that have wall candidates: a wall contact loads only its
     // particle (and the wall, summed per thread), and its history lives in the candidate.
@@ -327,6 +359,7 @@ void Simulation::wallContacts() {
                 const Wall& wall = *walls[w];
                 const int nt = wall.touchesOf(p, i, touch);
                 std::array<WallTouchHistory, Wall::kMaxTouches> next{};
+                const std::array<int, Wall::kMaxTouches> from = matchTouches(wall, touch, nt, wc);
                 for (int k = 0; k < nt; ++k) {
                     const WallTouch& t = touch[k];
                     ContactGeometry g;
@@ -339,13 +372,10 @@ void Simulation::wallContacts() {
                     g.effRadius = t.effRadius;
                     g.effMass = p.mass[i];
 
-                    // the history of this element from the last step, or a fresh one
+                    // the history of this touch from the last step, or a fresh one
                     next[k].element = t.element;
-                    for (const WallTouchHistory& old : wc.touch)
-                        if (old.element == t.element) {
-                            next[k].history = old.history;
-                            break;
-                        }
+                    next[k].normal = t.normal;
+                    if (from[k] >= 0) next[k].history = wc.touch[from[k]].history;
                     const ContactLaw* law = laws[lawIndex[p.type[i] * nm + wall.material()]].get();
                     const ContactForce f = law->evaluate(g, next[k].history, dt);
 
@@ -353,7 +383,7 @@ void Simulation::wallContacts() {
                     p.torque[i] += armI.cross(f.force) + f.rollingTorque;
                     tl.wallForce[w] -= f.force;
                     tl.wallTorque[w] -=
-                        (point - wall.motion().origin).cross(f.force) + f.rollingTorque;
+                        (point - wall.torqueCentre()).cross(f.force) + f.rollingTorque;
 
                     ++tl.counter.stats.wallContacts;
                     tl.counter.count(t.overlap / (2.0 * p.equivalentRadius(i)), f);

@@ -46,7 +46,11 @@ class Wall {
     virtual std::string kind() const = 0;
 
     /// Places the wall at time t (moving walls change their geometry).
-    virtual void setTime(double t) = 0;
+    void setTime(double t) {
+        time_ = t;
+        moved(t);
+    }
+    double time() const { return time_; }
 
     /// True when the motion moves the shape itself, not only its surface (a drum turning about
     /// its own axis does not): such a wall's candidate contacts are found afresh every step.
@@ -64,13 +68,23 @@ class Wall {
     virtual int touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out,
                           double margin = 0.0) const = 0;
 
-    /// Velocity of the wall surface at world point x.
-    Vec3 surfaceVelocity(const Vec3& x) const { return motion_.velocityAt(x); }
+    /// Velocity of the wall surface at world point x (at the wall's time).
+    Vec3 surfaceVelocity(const Vec3& x) const { return motion_.velocityAt(x, time_); }
+    /// The point torques on the wall are taken about (its motion's centre, now).
+    Vec3 torqueCentre() const { return motion_.centreAt(time_); }
+
+    /// True for walls whose elements are pieces of one continuous surface (triangle meshes): a
+    /// contact that moves onto a neighbouring element keeps its history (matched by normal).
+    virtual bool historyFollowsSurface() const { return false; }
 
   protected:
+    /// The geometry's update for time t (after time() changed).
+    virtual void moved(double /*t*/) {}
+
     std::string name_;
     int material_;
     Motion motion_;
+    double time_ = 0.0;
 };
 
 /// An infinite plane; particles live on the side the normal points to.
@@ -78,12 +92,12 @@ class PlaneWall final : public Wall {
   public:
     PlaneWall(std::string name, int material, Motion m, Vec3 point, Vec3 normal);
     std::string kind() const override { return "plane"; }
-    void setTime(double t) override;
     bool shapeMoves() const override;
     int touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out,
                   double margin) const override;
 
   private:
+    void moved(double t) override;
     Vec3 p0_, n0_; ///< reference geometry
     Vec3 p_, n_;   ///< at the current time
 };
@@ -93,7 +107,6 @@ class BoxWall final : public Wall {
   public:
     BoxWall(std::string name, int material, Vec3 lo, Vec3 hi);
     std::string kind() const override { return "box"; }
-    void setTime(double) override {}
     int touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out,
                   double margin) const override;
 
@@ -109,7 +122,6 @@ class CylinderWall final : public Wall {
     CylinderWall(std::string name, int material, Motion m, Vec3 base, Vec3 axis, double radius,
                  double length, bool capped);
     std::string kind() const override { return "cylinder"; }
-    void setTime(double) override {}
     int touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out,
                   double margin) const override;
     double radius() const { return radius_; }

@@ -60,7 +60,7 @@ std::vector<SavedWallContact> WallContactList::saveContacts() const {
     for (const WallCandidate& c : cand_)
         for (const WallTouchHistory& t : c.touch)
             if (t.element >= 0 && t.history.carriesState())
-                out.push_back({c.id, c.wall, t.element, t.history});
+                out.push_back({c.id, c.wall, t.element, t.history, t.normal});
     return out;
 }
 
@@ -74,11 +74,11 @@ void WallContactList::restoreContacts(std::vector<SavedWallContact> saved) {
     for (WallCandidate& c : cand_) {
         c.touch = {};
         const auto range = std::equal_range(
-            saved.begin(), saved.end(), SavedWallContact{c.id, c.wall, 0, {}},
+            saved.begin(), saved.end(), SavedWallContact{c.id, c.wall, 0, {}, Vec3::Zero()},
             [&](const SavedWallContact& a, const SavedWallContact& b) { return key(a) < key(b); });
         int k = 0;
         for (auto it = range.first; it != range.second && k < Wall::kMaxTouches; ++it, ++k)
-            c.touch[k] = {it->element, it->history};
+            c.touch[k] = {it->element, it->history, it->normal};
     }
 }
 

@@ -23,6 +23,7 @@ namespace dem {
 struct WallTouchHistory {
     std::int32_t element = -1; ///< -1: free
     ContactHistory history;
+    Vec3 normal = Vec3::Zero(); ///< last normal (walls whose history follows the surface)
 };
 
 /// A particle that may touch a wall, and what it carries of its touches with it.
@@ -38,6 +39,7 @@ struct SavedWallContact {
     ParticleId particle;
     std::int32_t wall, element;
     ContactHistory history;
+    Vec3 normal = Vec3::Zero();
 };
 
 class WallContactList {

@@ -11,14 +11,16 @@ PlaneWall::PlaneWall(std::string name, int material, Motion m, Vec3 point, Vec3 
     if (!(normal.norm() > 0.0)) throw CaseError("plane wall '" + name_ + "': zero normal");
 }
 
-void PlaneWall::setTime(double t) {
+void PlaneWall::moved(double t) {
     p_ = motion_.placeAt(p0_, t);
     n_ = motion_.rotationAt(t) * n0_;
 }
 
 bool PlaneWall::shapeMoves() const {
-    // a turn about an axis along the normal maps the plane onto itself
-    if (motion_.kind == Motion::Kind::Static || motion_.omega == 0.0) return false;
+    // a turn about an axis along the normal maps the plane onto itself, so does a displacement
+    // within it
+    if (motion_.displaces()) return true;
+    if (!motion_.rotates()) return false;
     return motion_.axis.cross(n0_).norm() > 1e-12;
 }
 

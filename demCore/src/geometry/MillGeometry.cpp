@@ -1,0 +1,113 @@
+#include "geometry/MillGeometry.hpp"
+
+#include "core/Error.hpp"
+
+#include <cmath>
+
+namespace dem {
+
+namespace {
+
+/// Two unit vectors square to the axis, completing a right-handed frame (u, v, axis).
+void frameAbout(const Vec3& axis, Vec3& u, Vec3& v) {
+    const Vec3 a = std::abs(axis.z()) < 0.9 ? Vec3::UnitZ() : Vec3::UnitX();
+    u = a.cross(axis).normalized();
+    v = axis.cross(u);
+}
+
+} // namespace
+
+double lifterBaseWidth(const MillSpec& m) {
+    const LifterSpec& L = m.lifters;
+    const double R = 0.5 * m.diameter;
+    const double t = std::tan(L.faceAngle * kPi / 180.0);
+    // a face runs from the top corner (radius R - h at the bar's centre line, w/2 to the side)
+    // down to the shell; its foot is where the slanted line meets the circle
+    double half = 0.5 * L.topWidth;
+    for (int it = 0; it < 50; ++it) {
+        const double beta = std::asin(std::min(half / R, 1.0));
+        const double drop = R * std::cos(beta) - (R - L.height);
+        half = 0.5 * L.topWidth + drop * t;
+    }
+    return 2.0 * half;
+}
+
+std::vector<Eigen::Vector2d> millProfile(const MillSpec& m) {
+    const double R = 0.5 * m.diameter;
+    const LifterSpec& L = m.lifters;
+    std::vector<Eigen::Vector2d> poly;
+    auto onCircle = [&](double a) { return Eigen::Vector2d(R * std::cos(a), R * std::sin(a)); };
+    if (L.count <= 0) {
+        for (int k = 0; k < m.segments; ++k)
+            poly.push_back(onCircle(2.0 * kPi * k / m.segments));
+        return poly;
+    }
+    const double half = 0.5 * lifterBaseWidth(m);
+    const double beta = std::asin(half / R); // half the angle a lifter's foot covers
+    const double pitch = 2.0 * kPi / L.count;
+    if (2.0 * beta >= pitch)
+        throw CaseError("mill: " + std::to_string(L.count) + " lifters of base width " +
+                        std::to_string(2 * half) + " m do not fit around the shell");
+    // arc facets between lifters: about as fine as `segments` around the whole shell
+    const int arcSegs =
+        std::max(1, static_cast<int>(std::ceil(m.segments * (pitch - 2.0 * beta) / (2.0 * kPi))));
+    for (int k = 0; k < L.count; ++k) {
+        const double c = k * pitch;
+        const Eigen::Vector2d er(std::cos(c), std::sin(c)), et(-std::sin(c), std::cos(c));
+        poly.push_back(onCircle(c - beta));
+        poly.push_back((R - L.height) * er - 0.5 * L.topWidth * et);
+        poly.push_back((R - L.height) * er + 0.5 * L.topWidth * et);
+        poly.push_back(onCircle(c + beta));
+        // the arc to the next lifter (its end point is the next lifter's first foot)
+        for (int s = 1; s < arcSegs; ++s)
+            poly.push_back(onCircle(c + beta + (pitch - 2.0 * beta) * s / arcSegs));
+    }
+    return poly;
+}
+
+std::vector<Triangle> millTriangles(const MillSpec& m) {
+    if (!(m.diameter > 0) || !(m.length > 0))
+        throw CaseError("mill: diameter and length must be positive");
+    if (m.lifters.count > 0 && (!(m.lifters.height > 0) || !(m.lifters.height < 0.5 * m.diameter) ||
+                                m.lifters.topWidth < 0 || std::abs(m.lifters.faceAngle) >= 80))
+        throw CaseError(
+            "mill: lifters need 0 < height < radius, topWidth >= 0 and |faceAngle| < 80");
+    const std::vector<Eigen::Vector2d> poly = millProfile(m);
+    Vec3 u, v;
+    const Vec3 axis = m.axis.normalized();
+    frameAbout(axis, u, v);
+    auto place = [&](const Eigen::Vector2d& q, double s) {
+        return Vec3(m.centre + q.x() * u + q.y() * v + s * axis);
+    };
+    // slices along the length, about as long as a shell facet is wide
+    const double facet = kPi * m.diameter / std::max<std::size_t>(poly.size(), 3);
+    const int slices = std::max(1, static_cast<int>(std::round(m.length / facet)));
+    std::vector<Triangle> out;
+    const std::size_t n = poly.size();
+    for (int s = 0; s < slices; ++s) {
+        const double s0 = -0.5 * m.length + m.length * s / slices;
+        const double s1 = -0.5 * m.length + m.length * (s + 1) / slices;
+        for (std::size_t k = 0; k < n; ++k) {
+            const Eigen::Vector2d& a = poly[k];
+            const Eigen::Vector2d& b = poly[(k + 1) % n];
+            // the polygon runs counter-clockwise about the axis: this order faces inwards
+            out.push_back({place(a, s0), place(b, s1), place(b, s0)});
+            out.push_back({place(a, s0), place(a, s1), place(b, s1)});
+        }
+    }
+    if (m.endWalls) {
+        // fans from the axis (the profile is star-shaped about it: lifters are radial bars)
+        const Eigen::Vector2d o(0, 0);
+        for (std::size_t k = 0; k < n; ++k) {
+            const Eigen::Vector2d& a = poly[k];
+            const Eigen::Vector2d& b = poly[(k + 1) % n];
+            out.push_back(
+                {place(o, -0.5 * m.length), place(a, -0.5 * m.length), place(b, -0.5 * m.length)});
+            out.push_back(
+                {place(o, 0.5 * m.length), place(b, 0.5 * m.length), place(a, 0.5 * m.length)});
+        }
+    }
+    return out;
+}
+
+} // namespace dem

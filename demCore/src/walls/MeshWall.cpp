@@ -1,0 +1,49 @@
+#include "walls/MeshWall.hpp"
+
+namespace dem {
+
+MeshWall::MeshWall(std::string name, int material, Motion m, TriangleMesh mesh)
+    : Wall(std::move(name), material, m), mesh_(std::move(mesh)) {
+    moved(0.0);
+}
+
+void MeshWall::moved(double t) {
+    rotation_ = motion_.rotationAt(t);
+    centre_ = motion_.centreAt(t);
+}
+
+int MeshWall::touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out,
+                        double margin) const {
+    const double r = p.radius[i];
+    // the particle's centre in the mesh's reference frame
+    const Vec3 c = motion_.origin + rotation_.transpose() * (p.x[i] - centre_);
+    MeshPoint near[kMaxTouches];
+    const int n = mesh_.nearestPoints(c, r + margin, near, kMaxTouches);
+    int m = 0;
+    for (int k = 0; k < n; ++k) {
+        const MeshPoint& q = near[k];
+        const double overlap = r - q.distance;
+        if (!(overlap > -margin)) continue;
+        // from the surface to the centre; a centre on the surface takes the face's normal
+        Vec3 nRef = q.distance > 0.0 ? Vec3((c - q.point) / q.distance) : q.faceNormal;
+        const Vec3 normal = rotation_ * nRef;
+        const Vec3 surface = centre_ + rotation_ * (q.point - motion_.origin);
+        out[m++] = {static_cast<std::uint32_t>(i),
+                    q.feature,
+                    normal,
+                    overlap,
+                    p.equivalentRadius(i),
+                    Vec3(surface - 0.5 * overlap * normal)};
+    }
+    return m;
+}
+
+std::vector<Triangle> MeshWall::placedTriangles() const {
+    std::vector<Triangle> out = mesh_.soup();
+    for (Triangle& t : out)
+        for (Vec3& v : t)
+            v = centre_ + rotation_ * (v - motion_.origin);
+    return out;
+}
+
+} // namespace dem

@@ -1,0 +1,39 @@
+// A wall made of a triangle mesh (an STL file, or geometry generated from the case file: a mill
+// shell with lifters, a screen deck, a hopper). The mesh is kept in its reference position; a
+// moving wall maps each particle into that frame instead of moving the triangles, so motion costs
+// nothing per triangle and the search grid never changes.
+//
+// Contacts are the local minima of the distance from a sphere's centre to the surface
+// (walls/TriangleMesh.hpp): one per face, edge or vertex touched, never two for one touch of a
+// shared edge, and a contact's history follows it from triangle to triangle.
+#pragma once
+
+#include "walls/TriangleMesh.hpp"
+#include "walls/Wall.hpp"
+
+namespace dem {
+
+class MeshWall final : public Wall {
+  public:
+    MeshWall(std::string name, int material, Motion m, TriangleMesh mesh);
+    std::string kind() const override { return "mesh"; }
+    /// moving meshes are searched afresh every step (a mill's lifters sweep through the charge)
+    bool shapeMoves() const override { return motion_.moves(); }
+    bool historyFollowsSurface() const override { return true; }
+    /// Spheres only for now (superquadrics are judged by their bounding sphere when margin > 0,
+    /// the candidate search; the case reader refuses superquadrics with mesh walls).
+    int touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out,
+                  double margin) const override;
+
+    const TriangleMesh& mesh() const { return mesh_; }
+    /// The mesh where it is now, as triangles (for output).
+    std::vector<Triangle> placedTriangles() const;
+
+  private:
+    void moved(double t) override;
+    TriangleMesh mesh_;
+    Mat3 rotation_ = Mat3::Identity(); ///< of the reference geometry, now
+    Vec3 centre_ = Vec3::Zero();       ///< where the motion's origin is now
+};
+
+} // namespace dem

@@ -1,0 +1,316 @@
+#include "walls/TriangleMesh.hpp"
+
+#include "core/Error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <tuple>
+
+namespace dem {
+
+namespace {
+
+/// Relative slack of the normal-cone test, and the distance (relative to the reach) below which
+/// two nearest points are one: the second is ten times the first, so that whatever the slack
+/// lets through twice is merged.
+constexpr double kConeSlack = 1e-10;
+constexpr double kSamePoint = 1e-9;
+
+/// Nearest point of triangle (a, b, c) to q, with the feature it lies on: kind 0 the face
+/// interior, 1 edge k (from vertex k to k + 1), 2 vertex k. Regions by the signs of the
+/// barycentric coordinates of q's projection (the Voronoi regions of the triangle's features).
+struct TriangleNearest {
+    Vec3 p;
+    int kind, k;
+};
+
+TriangleNearest nearestOnTriangle(const Vec3& q, const Vec3& a, const Vec3& b, const Vec3& c) {
+    const Vec3 ab = b - a, ac = c - a, aq = q - a;
+    const double d1 = ab.dot(aq), d2 = ac.dot(aq);
+    if (d1 <= 0.0 && d2 <= 0.0) return {a, 2, 0};
+    const Vec3 bq = q - b;
+    const double d3 = ab.dot(bq), d4 = ac.dot(bq);
+    if (d3 >= 0.0 && d4 <= d3) return {b, 2, 1};
+    const double vc = d1 * d4 - d3 * d2;
+    if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return {a + d1 / (d1 - d3) * ab, 1, 0};
+    const Vec3 cq = q - c;
+    const double d5 = ab.dot(cq), d6 = ac.dot(cq);
+    if (d6 >= 0.0 && d5 <= d6) return {c, 2, 2};
+    const double vb = d5 * d2 - d1 * d6;
+    if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return {a + d2 / (d2 - d6) * ac, 1, 2};
+    const double va = d3 * d6 - d5 * d4;
+    if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0)
+        return {b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b), 1, 1};
+    const double s = 1.0 / (va + vb + vc);
+    return {a + vb * s * ab + vc * s * ac, 0, 0};
+}
+
+} // namespace
+
+TriangleMesh::TriangleMesh(const std::vector<Triangle>& soup) {
+    if (soup.empty()) throw CaseError("a triangle mesh needs at least one triangle");
+    // weld: STL repeats each vertex once per triangle, with identical coordinates
+    std::map<std::tuple<double, double, double>, std::int32_t> index;
+    tri_.reserve(soup.size());
+    for (const Triangle& t : soup) {
+        std::array<std::int32_t, 3> ids{};
+        for (int k = 0; k < 3; ++k) {
+            const auto key = std::make_tuple(t[k].x(), t[k].y(), t[k].z());
+            const auto [it, added] = index.emplace(key, static_cast<std::int32_t>(vertex_.size()));
+            if (added) vertex_.push_back(t[k]);
+            ids[k] = it->second;
+        }
+        tri_.push_back(ids);
+    }
+    lo_ = hi_ = vertex_[0];
+    for (const Vec3& v : vertex_)
+        lo_ = lo_.cwiseMin(v), hi_ = hi_.cwiseMax(v);
+    const double diag = (hi_ - lo_).norm();
+    // an area below this (relative to the mesh's size) is a sliver no contact can use
+    degenerateArea_ = 1e-14 * diag * diag;
+
+    normal_.resize(tri_.size());
+    area_.resize(tri_.size());
+    for (std::size_t t = 0; t < tri_.size(); ++t) {
+        const Vec3 n = (vertex_[tri_[t][1]] - vertex_[tri_[t][0]])
+                           .cross(vertex_[tri_[t][2]] - vertex_[tri_[t][0]]);
+        area_[t] = 0.5 * n.norm();
+        normal_[t] = n.norm() > 0.0 ? Vec3(n.normalized()) : Vec3::UnitZ();
+    }
+
+    // edges: each unordered vertex pair once, with the triangles that use it
+    std::map<std::pair<std::int32_t, std::int32_t>, std::int32_t> edgeOf;
+    std::vector<std::vector<std::int32_t>> trisOfEdge;
+    triEdge_.resize(tri_.size());
+    for (std::size_t t = 0; t < tri_.size(); ++t)
+        for (int k = 0; k < 3; ++k) {
+            std::int32_t a = tri_[t][k], b = tri_[t][(k + 1) % 3];
+            if (a > b) std::swap(a, b);
+            const auto [it, added] =
+                edgeOf.emplace(std::make_pair(a, b), static_cast<std::int32_t>(edge_.size()));
+            if (added) {
+                edge_.push_back({a, b, 0, 0});
+                trisOfEdge.emplace_back();
+            }
+            triEdge_[t][k] = it->second;
+            trisOfEdge[static_cast<std::size_t>(it->second)].push_back(
+                static_cast<std::int32_t>(t));
+        }
+    for (std::size_t e = 0; e < edge_.size(); ++e) {
+        edge_[e].firstTri = static_cast<std::uint32_t>(edgeTri_.size());
+        edge_[e].nTri = static_cast<std::uint32_t>(trisOfEdge[e].size());
+        edgeTri_.insert(edgeTri_.end(), trisOfEdge[e].begin(), trisOfEdge[e].end());
+    }
+    // vertex neighbours (CSR), from the edges
+    vertexNbStart_.assign(vertex_.size() + 1, 0);
+    for (const Edge& e : edge_)
+        ++vertexNbStart_[static_cast<std::size_t>(e.v0) + 1],
+            ++vertexNbStart_[static_cast<std::size_t>(e.v1) + 1];
+    for (std::size_t v = 0; v < vertex_.size(); ++v)
+        vertexNbStart_[v + 1] += vertexNbStart_[v];
+    vertexNb_.resize(vertexNbStart_.back());
+    std::vector<std::uint32_t> fill(vertexNbStart_.begin(), vertexNbStart_.end() - 1);
+    for (const Edge& e : edge_) {
+        vertexNb_[fill[static_cast<std::size_t>(e.v0)]++] = e.v1;
+        vertexNb_[fill[static_cast<std::size_t>(e.v1)]++] = e.v0;
+    }
+    buildGrid();
+}
+
+void TriangleMesh::buildGrid() {
+    // cells about the size of a typical triangle, at most ~2 million of them
+    double meanExtent = 0.0;
+    for (const auto& t : tri_) {
+        Vec3 a = vertex_[t[0]], b = a;
+        for (int k = 1; k < 3; ++k)
+            a = a.cwiseMin(vertex_[t[k]]), b = b.cwiseMax(vertex_[t[k]]);
+        meanExtent += (b - a).maxCoeff();
+    }
+    meanExtent /= static_cast<double>(tri_.size());
+    const Vec3 size = hi_ - lo_;
+    cell_ = std::max({meanExtent, size.maxCoeff() / 128.0, 1e-12});
+    for (int a = 0; a < 3; ++a)
+        dims_[a] = std::max(1, static_cast<int>(std::ceil(size[a] / cell_)));
+    const std::size_t nCells = static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2];
+    auto cellRange = [&](const Vec3& a, const Vec3& b, std::array<int, 3>& i0,
+                         std::array<int, 3>& i1) {
+        for (int k = 0; k < 3; ++k) {
+            i0[k] =
+                std::clamp(static_cast<int>(std::floor((a[k] - lo_[k]) / cell_)), 0, dims_[k] - 1);
+            i1[k] =
+                std::clamp(static_cast<int>(std::floor((b[k] - lo_[k]) / cell_)), 0, dims_[k] - 1);
+        }
+    };
+    auto cellIndex = [&](int x, int y, int z) {
+        return (static_cast<std::size_t>(z) * dims_[1] + y) * dims_[0] + x;
+    };
+    // two passes (count, then fill) over the cells each triangle's box covers
+    cellStart_.assign(nCells + 1, 0);
+    for (int pass = 0; pass < 2; ++pass) {
+        std::vector<std::uint32_t> cursor;
+        if (pass == 1) {
+            for (std::size_t c = 0; c < nCells; ++c)
+                cellStart_[c + 1] += cellStart_[c];
+            cellTri_.resize(cellStart_.back());
+            cursor.assign(cellStart_.begin(), cellStart_.end() - 1);
+        }
+        for (std::size_t t = 0; t < tri_.size(); ++t) {
+            if (isDegenerate(t)) continue;
+            Vec3 a = vertex_[tri_[t][0]], b = a;
+            for (int k = 1; k < 3; ++k)
+                a = a.cwiseMin(vertex_[tri_[t][k]]), b = b.cwiseMax(vertex_[tri_[t][k]]);
+            std::array<int, 3> i0, i1;
+            cellRange(a, b, i0, i1);
+            for (int z = i0[2]; z <= i1[2]; ++z)
+                for (int y = i0[1]; y <= i1[1]; ++y)
+                    for (int x = i0[0]; x <= i1[0]; ++x) {
+                        const std::size_t c = cellIndex(x, y, z);
+                        if (pass == 0)
+                            ++cellStart_[c + 1];
+                        else
+                            cellTri_[cursor[c]++] = static_cast<std::int32_t>(t);
+                    }
+        }
+    }
+}
+
+std::vector<Triangle> TriangleMesh::soup() const {
+    std::vector<Triangle> out(tri_.size());
+    for (std::size_t t = 0; t < tri_.size(); ++t)
+        for (int k = 0; k < 3; ++k)
+            out[t][k] = vertex_[tri_[t][k]];
+    return out;
+}
+
+MeshReport TriangleMesh::check() const {
+    MeshReport r;
+    for (std::size_t t = 0; t < tri_.size(); ++t) {
+        const auto ti = static_cast<std::int32_t>(t);
+        if (isDegenerate(t)) r.degenerate.push_back(ti);
+        bool open = false, many = false;
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t n = edge_[static_cast<std::size_t>(triEdge_[t][k])].nTri;
+            open |= n == 1;
+            many |= n > 2;
+        }
+        if (open) r.openEdges.push_back(ti);
+        if (many) r.nonManifold.push_back(ti);
+    }
+    return r;
+}
+
+std::vector<std::string> MeshReport::warnings(const std::string& meshName) const {
+    std::vector<std::string> out;
+    auto list = [&](const std::vector<std::int32_t>& v, const std::string& what) {
+        if (v.empty()) return;
+        std::string s = meshName + ": " + std::to_string(v.size()) + " triangle" +
+                        (v.size() > 1 ? "s " : " ") + what + " (triangle";
+        s += v.size() > 1 ? "s " : " ";
+        for (std::size_t k = 0; k < v.size() && k < 10; ++k)
+            s += (k ? ", " : "") + std::to_string(v[k]);
+        s += v.size() > 10 ? ", ...)" : ")";
+        out.push_back(s);
+    };
+    list(degenerate, "with (near) zero area, ignored in contacts");
+    list(openEdges, "with an open edge (the surface has a boundary or a gap there)");
+    list(nonManifold, "with an edge shared by three or more triangles");
+    return out;
+}
+
+bool TriangleMesh::inNormalCone(std::int32_t feature, const Vec3& p, const Vec3& c) const {
+    const auto nT = static_cast<std::int32_t>(tri_.size());
+    const auto nE = static_cast<std::int32_t>(edge_.size());
+    const Vec3 toC = c - p;
+    if (feature < nT) return true; // the face interior: the foot of the perpendicular
+    // Round-off: a centre right over an edge must not fail the test for both faces. Accepting
+    // a feature up to this angle off its cone can also accept a face's neighbour feature, but
+    // then both points lie within kConeSlack |toC| of each other and nearestPoints merges them.
+    const double slack = kConeSlack * toC.norm();
+    if (feature < nT + nE) {
+        // an edge point is a minimum unless c lies over one of the faces that share the edge
+        const Edge& e = edge_[static_cast<std::size_t>(feature - nT)];
+        const Vec3 v0 = vertex_[e.v0];
+        const Vec3 u = (vertex_[e.v1] - v0).normalized();
+        for (std::uint32_t k = 0; k < e.nTri; ++k) {
+            const auto t = static_cast<std::size_t>(edgeTri_[e.firstTri + k]);
+            if (isDegenerate(t)) continue;
+            std::int32_t o = tri_[t][0];
+            for (int m = 0; m < 3; ++m)
+                if (tri_[t][m] != e.v0 && tri_[t][m] != e.v1) o = tri_[t][m];
+            Vec3 w = vertex_[o] - v0;
+            w -= w.dot(u) * u; // into the face, square to the edge
+            if (toC.dot(w) > slack * w.norm()) return false;
+        }
+        return true;
+    }
+    // a vertex is a minimum unless some edge from it leads closer
+    const auto v = static_cast<std::size_t>(feature - nT - nE);
+    for (std::uint32_t k = vertexNbStart_[v]; k < vertexNbStart_[v + 1]; ++k)
+        if (toC.dot(vertex_[vertexNb_[k]] - vertex_[v]) >
+            slack * (vertex_[vertexNb_[k]] - vertex_[v]).norm())
+            return false;
+    return true;
+}
+
+int TriangleMesh::nearestPoints(const Vec3& c, double reach, MeshPoint* out, int maxOut) const {
+    for (int k = 0; k < 3; ++k)
+        if (c[k] + reach < lo_[k] || c[k] - reach > hi_[k]) return 0;
+    std::array<int, 3> i0, i1;
+    for (int k = 0; k < 3; ++k) {
+        i0[k] = std::clamp(static_cast<int>(std::floor((c[k] - reach - lo_[k]) / cell_)), 0,
+                           dims_[k] - 1);
+        i1[k] = std::clamp(static_cast<int>(std::floor((c[k] + reach - lo_[k]) / cell_)), 0,
+                           dims_[k] - 1);
+    }
+    // candidate triangles (a triangle spanning several cells is met more than once)
+    thread_local std::vector<std::int32_t> cand;
+    cand.clear();
+    for (int z = i0[2]; z <= i1[2]; ++z)
+        for (int y = i0[1]; y <= i1[1]; ++y)
+            for (int x = i0[0]; x <= i1[0]; ++x) {
+                const std::size_t cell =
+                    (static_cast<std::size_t>(z) * dims_[1] + y) * dims_[0] + x;
+                cand.insert(cand.end(), cellTri_.begin() + cellStart_[cell],
+                            cellTri_.begin() + cellStart_[cell + 1]);
+            }
+    std::sort(cand.begin(), cand.end());
+    cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
+
+    thread_local std::vector<MeshPoint> found;
+    found.clear();
+    const auto nT = static_cast<std::int32_t>(tri_.size());
+    const auto nE = static_cast<std::int32_t>(edge_.size());
+    const double reach2 = reach * reach;
+    for (const std::int32_t t : cand) {
+        const auto& v = tri_[static_cast<std::size_t>(t)];
+        const TriangleNearest q = nearestOnTriangle(c, vertex_[v[0]], vertex_[v[1]], vertex_[v[2]]);
+        const double d2 = (c - q.p).squaredNorm();
+        if (d2 >= reach2) continue;
+        const std::int32_t feature = q.kind == 0   ? t
+                                     : q.kind == 1 ? nT + triEdge_[static_cast<std::size_t>(t)][q.k]
+                                                   : nT + nE + v[q.k];
+        if (std::any_of(found.begin(), found.end(),
+                        [&](const MeshPoint& f) { return f.feature == feature; }))
+            continue;
+        if (!inNormalCone(feature, q.p, c)) continue;
+        found.push_back({q.p, std::sqrt(d2), feature, t, normal_[static_cast<std::size_t>(t)]});
+    }
+    std::sort(found.begin(), found.end(), [](const MeshPoint& a, const MeshPoint& b) {
+        return std::tie(a.distance, a.feature) < std::tie(b.distance, b.feature);
+    });
+    // two features can meet at one point only on a boundary of their regions (a centre right
+    // over an edge, in round-off): one contact there, the nearer feature's
+    int n = 0;
+    for (const MeshPoint& f : found) {
+        bool same = false;
+        for (int k = 0; k < n && !same; ++k)
+            same = (out[k].point - f.point).squaredNorm() <= kSamePoint * kSamePoint * reach2;
+        if (same) continue;
+        if (n == maxOut) break;
+        out[n++] = f;
+    }
+    return n;
+}
+
+} // namespace dem

@@ -1,0 +1,332 @@
+// ctest-label: unit
+// Triangle-mesh walls: STL files round trip and bad ones are refused by name; the mesh check
+// names its problem triangles; the contact search gives one contact per touch of a face, edge or
+// vertex; a sphere on a finely tessellated incline rolls and slides as theory says, with the
+// same force as on an analytic plane at every step, across every edge; a generated mill has the
+// dimensions asked for; a ball in a mill centrifuges above critical speed and not below.
+#include "TestSupport.hpp"
+#include "core/Error.hpp"
+#include "geometry/MillGeometry.hpp"
+#include "walls/MeshWall.hpp"
+#include "walls/StlFile.hpp"
+#include "walls/TriangleMesh.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <random>
+
+using namespace dem;
+
+namespace {
+
+/// The square [x0, x1] x [y0, y1] at z = 0 cut into nx x ny cells of two triangles each, the
+/// diagonals alternating so that edges run in three directions; then turned by `tilt` about y.
+std::vector<Triangle> tessellatedPlane(double x0, double x1, double y0, double y1, int nx, int ny,
+                                       double tilt = 0.0) {
+    const Mat3 R = Eigen::AngleAxisd(tilt, Vec3::UnitY()).toRotationMatrix();
+    auto at = [&](int i, int j) {
+        return Vec3(R * Vec3(x0 + (x1 - x0) * i / nx, y0 + (y1 - y0) * j / ny, 0.0));
+    };
+    std::vector<Triangle> out;
+    for (int i = 0; i < nx; ++i)
+        for (int j = 0; j < ny; ++j) {
+            const Vec3 a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
+            if ((i + j) % 2 == 0) {
+                out.push_back({a, b, c});
+                out.push_back({a, c, d});
+            } else {
+                out.push_back({a, b, d});
+                out.push_back({b, c, d});
+            }
+        }
+    return out;
+}
+
+/// The outside of the unit cube [0, 1]^3 as 12 triangles, normals outwards.
+std::vector<Triangle> cube() {
+    std::vector<Triangle> t;
+    auto quad = [&](Vec3 a, Vec3 b, Vec3 c, Vec3 d) {
+        t.push_back({a, b, c});
+        t.push_back({a, c, d});
+    };
+    const Vec3 p000(0, 0, 0), p100(1, 0, 0), p110(1, 1, 0), p010(0, 1, 0);
+    const Vec3 p001(0, 0, 1), p101(1, 0, 1), p111(1, 1, 1), p011(0, 1, 1);
+    quad(p000, p010, p110, p100); // z = 0, normal -z
+    quad(p001, p101, p111, p011); // z = 1
+    quad(p000, p100, p101, p001); // y = 0
+    quad(p010, p011, p111, p110); // y = 1
+    quad(p000, p001, p011, p010); // x = 0
+    quad(p100, p110, p111, p101); // x = 1
+    return t;
+}
+
+} // namespace
+
+TEST(Stl, AsciiAndBinaryRoundTrip) {
+    const auto dir = demtest::freshDir("stl_round_trip");
+    std::vector<Triangle> tris = tessellatedPlane(-0.1, 0.3, 0.0, 0.2, 7, 5, 0.3);
+    writeStl(dir / "a.stl", tris, true);
+    writeStl(dir / "b.stl", tris, false);
+    const auto a = readStl(dir / "a.stl"), b = readStl(dir / "b.stl");
+    ASSERT_EQ(a.size(), tris.size());
+    ASSERT_EQ(b.size(), tris.size());
+    for (std::size_t t = 0; t < tris.size(); ++t)
+        for (int k = 0; k < 3; ++k) {
+            EXPECT_EQ(a[t][k], tris[t][k]) << "ASCII keeps all digits";
+            EXPECT_LT((b[t][k] - tris[t][k]).norm(), 1e-7 * 0.3) << "binary is single precision";
+        }
+    // a binary file that starts with the word "solid" is still read as binary
+    std::string data = demtest::readText(dir / "b.stl");
+    data.replace(0, 5, "solid");
+    std::ofstream(dir / "c.stl", std::ios::binary) << data;
+    EXPECT_EQ(readStl(dir / "c.stl").size(), tris.size());
+}
+
+TEST(Stl, BadFilesAreRefusedByName) {
+    const auto dir = demtest::freshDir("stl_bad");
+    std::ofstream(dir / "junk.stl") << "this is not a mesh\n";
+    std::ofstream(dir / "short.stl") << "solid x\n facet normal 0 0 1\n outer loop\n"
+                                     << "  vertex 0 0 0\n  vertex 1 0\n";
+    auto message = [](const std::filesystem::path& f) {
+        try {
+            readStl(f);
+        } catch (const CaseError& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    const std::string junk = message(dir / "junk.stl");
+    EXPECT_NE(junk.find("junk.stl:1"), std::string::npos) << junk;
+    const std::string bad = message(dir / "short.stl");
+    EXPECT_NE(bad.find("short.stl:5"), std::string::npos) << bad;
+    EXPECT_NE(bad.find("three numbers"), std::string::npos) << bad;
+    EXPECT_NE(message(dir / "missing.stl").find("cannot open"), std::string::npos);
+}
+
+TEST(TriangleMesh, CheckNamesOpenEdgesAndDegenerateTriangles) {
+    std::vector<Triangle> closed = cube();
+    const TriangleMesh c(closed);
+    EXPECT_EQ(c.nVertices(), 8u);
+    EXPECT_EQ(c.nEdges(), 18u);
+    EXPECT_TRUE(c.check().warnings("cube").empty());
+
+    std::vector<Triangle> open = cube();
+    open.erase(open.begin(), open.begin() + 2);                      // no floor
+    open.push_back({Vec3(2, 0, 0), Vec3(3, 0, 0), Vec3(2.5, 0, 0)}); // zero area
+    const MeshReport r = TriangleMesh(open).check();
+    EXPECT_EQ(r.degenerate, std::vector<std::int32_t>{10});
+    EXPECT_EQ(r.openEdges.size(), 4u + 1u) << "four walls lost their floor edge, and the sliver";
+    const auto w = r.warnings("wall 'x'");
+    ASSERT_EQ(w.size(), 2u);
+    EXPECT_NE(w[0].find("triangle 10"), std::string::npos) << w[0];
+    EXPECT_NE(w[1].find("open edge"), std::string::npos) << w[1];
+}
+
+TEST(TriangleMesh, OneContactPerTouchOfAFaceEdgeOrVertex) {
+    // on a tessellated plane: exactly one nearest point wherever the centre is, even right over
+    // an edge or a vertex where six triangles meet
+    const TriangleMesh plane(tessellatedPlane(0, 1, 0, 1, 10, 10));
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> u(0.1, 0.9);
+    MeshPoint out[4];
+    for (int k = 0; k < 2000; ++k) {
+        Vec3 c(u(rng), u(rng), 0.004);
+        if (k % 4 == 1) c.x() = 0.1 * std::round(10 * c.x()); // on an edge line
+        if (k % 4 == 2) c.x() = 0.1 * std::round(10 * c.x()), c.y() = 0.1 * std::round(10 * c.y());
+        if (k % 4 == 3) c.y() = c.x(); // on a diagonal
+        ASSERT_EQ(plane.nearestPoints(c, 0.005, out, 4), 1) << c.transpose();
+        EXPECT_NEAR(out[0].distance, 0.004, 1e-15);
+        EXPECT_LT((out[0].point - Vec3(c.x(), c.y(), 0)).norm(), 1e-15);
+    }
+    // outside a cube: a face, an edge (one contact, not one per triangle) and a corner
+    const TriangleMesh box(cube());
+    const int nT = 12, nE = 18;
+    ASSERT_EQ(box.nearestPoints(Vec3(0.5, 0.3, 1.1), 0.2, out, 4), 1);
+    EXPECT_LT(out[0].feature, nT);
+    ASSERT_EQ(box.nearestPoints(Vec3(1.05, 0.4, 1.05), 0.2, out, 4), 1);
+    EXPECT_GE(out[0].feature, nT);
+    EXPECT_LT(out[0].feature, nT + nE);
+    EXPECT_NEAR(out[0].distance, std::sqrt(2.0) * 0.05, 1e-15);
+    ASSERT_EQ(box.nearestPoints(Vec3(1.05, 1.05, 1.05), 0.2, out, 4), 1);
+    EXPECT_GE(out[0].feature, nT + nE);
+    // near the edge but over a face: the face only (the edge is farther and not a minimum)
+    ASSERT_EQ(box.nearestPoints(Vec3(0.98, 0.4, 1.05), 0.2, out, 4), 1);
+    EXPECT_LT(out[0].feature, nT);
+    // inside the cube's corner: three faces, each its own contact
+    ASSERT_EQ(box.nearestPoints(Vec3(0.05, 0.06, 0.07), 0.1, out, 4), 3);
+    for (int k = 0; k < 3; ++k)
+        EXPECT_LT(out[k].feature, nT);
+}
+
+namespace {
+
+/// A sphere released at rest on a plane tilted by theta (gravity -z), on an analytic plane wall
+/// or on a tessellated mesh of cells `cell` wide. Returns the simulation ready to step.
+std::unique_ptr<Simulation> incline(bool mesh, double theta, double mu, double cell) {
+    auto s = demtest::makeSim(2500.0);
+    s->gravity = Vec3(0, 0, -9.81);
+    const double kn = 1e5, r = 0.005;
+    demtest::setLinearLaw(*s, kn, 0.5, mu);
+    const Vec3 n(std::sin(theta), 0.0, std::cos(theta)); // the tilted plane's normal
+    if (mesh) {
+        const int nx = static_cast<int>(std::round(0.6 / cell)), ny = 6;
+        s->walls.push_back(std::make_unique<MeshWall>(
+            "incline", 1, Motion{},
+            TriangleMesh(tessellatedPlane(-0.3, 0.3, -3 * cell, 3 * cell, nx, ny, theta))));
+    } else {
+        s->walls.push_back(std::make_unique<PlaneWall>("incline", 1, Motion{}, Vec3::Zero(), n));
+    }
+    s->particles.addSphere(0, 0, r, 2500.0, Vec3::Zero());
+    // start at rest in normal equilibrium, a little off the cells' symmetry lines
+    const double m = s->particles.mass[0];
+    const double overlap = m * 9.81 * std::cos(theta) / kn;
+    const Vec3 downSlope(std::cos(theta), 0.0, -std::sin(theta)); // along the plane, downhill
+    s->particles.x[0] = (r - overlap) * n - 0.2 * downSlope + Vec3(0, 0.37 * cell, 0);
+    s->dt = s->minCollisionTime(1.0) / 50.0;
+    s->skin = 0.001;
+    return s;
+}
+
+} // namespace
+
+TEST(MeshWall, SphereRollsAndSlidesOnATessellatedInclineAsOnAPlane) {
+    const double theta = 20.0 * kPi / 180.0, g = 9.81;
+    const Vec3 downSlope(std::cos(theta), 0.0, -std::sin(theta));
+    // mu above 2/7 tan(theta) = 0.104: rolls; below: slides
+    for (const double mu : {0.5, 0.05}) {
+        const double expected = mu > 2.0 / 7.0 * std::tan(theta)
+                                    ? 5.0 / 7.0 * g * std::sin(theta)
+                                    : g * (std::sin(theta) - mu * std::cos(theta));
+        const double cell = 0.002;
+        auto onMesh = incline(true, theta, mu, cell);
+        auto onPlane = incline(false, theta, mu, cell);
+        onMesh->initialise();
+        onPlane->initialise();
+        const double weight = onMesh->particles.mass[0] * g;
+        const double tEnd = 0.12;
+        const Vec3 x0 = onMesh->particles.x[0];
+        double worst = 0.0;
+        while (onMesh->time() < tEnd) {
+            onMesh->step();
+            onPlane->step();
+            ASSERT_EQ(onMesh->contactStats().wallContacts, 1u)
+                << "one contact, t " << onMesh->time();
+            // the contact force (total minus gravity) as on the analytic plane, every step
+            const Vec3 fm =
+                onMesh->particles.force[0] - onMesh->particles.mass[0] * onMesh->gravity;
+            const Vec3 fp =
+                onPlane->particles.force[0] - onPlane->particles.mass[0] * onPlane->gravity;
+            worst = std::max(worst, (fm - fp).norm() / weight);
+        }
+        EXPECT_LT(worst, 0.01) << "mu " << mu << ": mesh force off the plane's by " << worst;
+        // travelled 0.5 a t^2 along the slope, across the edges of more than eight cells
+        const double s = (onMesh->particles.x[0] - x0).dot(downSlope);
+        const double t = onMesh->time();
+        EXPECT_NEAR(2.0 * s / (t * t), expected, 0.01 * expected) << "mu " << mu;
+        EXPECT_GT(s, 8 * cell);
+    }
+}
+
+TEST(MillGeometry, GeneratedMillHasTheRequestedDimensions) {
+    MillSpec m;
+    m.diameter = 0.6;
+    m.length = 0.3;
+    m.centre = Vec3(0.1, 0.2, 0.3);
+    m.axis = Vec3::UnitY();
+    m.lifters = {8, 0.04, 0.03, 15.0};
+    const std::vector<Triangle> tris = millTriangles(m);
+    const TriangleMesh mesh(tris);
+    EXPECT_TRUE(mesh.check().warnings("mill").empty()) << "closed, manifold, no slivers";
+    double rMin = 1e9, rMax = 0, yMin = 1e9, yMax = -1e9;
+    for (std::size_t v = 0; v < mesh.nVertices(); ++v) {
+        const Vec3 d = mesh.vertex(v) - m.centre;
+        const double rad = std::hypot(d.x(), d.z());
+        yMin = std::min(yMin, d.y()), yMax = std::max(yMax, d.y());
+        if (rad < 1e-12) continue; // end-wall fan centres
+        rMin = std::min(rMin, rad), rMax = std::max(rMax, rad);
+    }
+    EXPECT_NEAR(rMax, 0.3, 1e-12) << "shell radius";
+    EXPECT_NEAR(yMax - yMin, 0.3, 1e-12) << "length";
+    // lifter tops: radius R - h at the bar's centre line, so the corners sit a little further out
+    EXPECT_NEAR(rMin, std::hypot(0.3 - 0.04, 0.015), 1e-12);
+    // face angle: the slanted face from the top corner to the foot makes 15 degrees with the
+    // radial direction through the bar's centre line
+    const std::vector<Eigen::Vector2d> prof = millProfile(m);
+    const Eigen::Vector2d foot = prof[0], top = prof[1];
+    const double angle = std::atan2(foot.y() - top.y(), foot.x() - top.x());
+    EXPECT_NEAR(std::abs(angle) * 180.0 / kPi, 15.0, 1e-9);
+    // 8 lifters: the profile has 8 innermost plateaus
+    int tops = 0;
+    for (const auto& q : prof)
+        tops += std::abs(q.norm() - rMin) < 1e-9;
+    EXPECT_EQ(tops, 16);
+    // STL round trip keeps the mill to single precision
+    const auto dir = demtest::freshDir("mill_stl");
+    writeStl(dir / "mill.stl", tris);
+    EXPECT_EQ(readStl(dir / "mill.stl").size(), tris.size());
+}
+
+namespace {
+
+struct MillBall {
+    double highestContact = 0.0; ///< angle from the bottom, degrees, of the highest contact
+    double inContact = 0.0;      ///< fraction of the steps with a contact
+    double lowest = 1e9;         ///< least distance of its centre from the axis
+};
+
+/// A steel ball in a small mill with six lifters turning at a fraction of the critical speed:
+/// where it touches the mill over three turns, after two to settle into its motion.
+MillBall ballInMill(double criticalFraction) {
+    auto s = demtest::makeSim(7800.0);
+    s->gravity = Vec3(0, 0, -9.81);
+    demtest::setLinearLaw(*s, 2e5, 0.3, 0.6);
+    MillSpec m;
+    m.diameter = 0.3;
+    m.length = 0.06;
+    m.axis = Vec3::UnitY();
+    m.lifters = {6, 0.025, 0.012, 10.0};
+    const double r = 0.01, R = 0.15;
+    const double wc = std::sqrt(9.81 / (R - r));
+    Motion mo;
+    mo.kind = Motion::Kind::Rotation;
+    mo.axis = Vec3::UnitY();
+    mo.omega = criticalFraction * wc;
+    s->walls.push_back(std::make_unique<MeshWall>("mill", 1, mo, TriangleMesh(millTriangles(m))));
+    s->particles.addSphere(0, 0, r, 7800.0, Vec3(0.0, 0.0, -R + r + 0.03));
+    s->dt = s->minCollisionTime(1.0) / 30.0;
+    s->skin = 0.002;
+    s->initialise();
+    const double period = 2 * kPi / mo.omega;
+    MillBall b;
+    std::size_t steps = 0, touching = 0;
+    while (s->time() < 5 * period) {
+        s->step();
+        if (s->time() < 2 * period) continue;
+        ++steps;
+        const Vec3 x = s->particles.x[0];
+        b.lowest = std::min(b.lowest, std::hypot(x.x(), x.z()));
+        if (s->contactStats().wallContacts == 0) continue;
+        ++touching;
+        b.highestContact =
+            std::max(b.highestContact, std::atan2(std::abs(x.x()), -x.z()) * 180 / kPi);
+    }
+    b.inContact = static_cast<double>(touching) / static_cast<double>(steps);
+    return b;
+}
+
+} // namespace
+
+TEST(MeshWall, BallCentrifugesAboveCriticalSpeedOnly) {
+    // above critical (Fr = w^2 R / g > 1) the ball goes round with the shell, pressed to it (it
+    // may chatter, e = 0.3, but never leaves the band of the lifters); below, it leaves the
+    // shell before the top and flies across the mill
+    const double R = 0.15, r = 0.01, h = 0.025;
+    const MillBall fast = ballInMill(1.4), slow = ballInMill(0.6);
+    EXPECT_GT(fast.highestContact, 175.0);
+    EXPECT_GT(fast.lowest, R - r - h);
+    EXPECT_GT(fast.inContact, 0.5);
+    EXPECT_LT(slow.highestContact, 160.0);
+    EXPECT_LT(slow.lowest, R - r - h);
+}
