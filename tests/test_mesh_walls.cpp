@@ -244,7 +244,7 @@ TEST(MillGeometry, GeneratedMillHasTheRequestedDimensions) {
         const Vec3 d = mesh.vertex(v) - m.centre;
         const double rad = std::hypot(d.x(), d.z());
         yMin = std::min(yMin, d.y()), yMax = std::max(yMax, d.y());
-        if (rad < 1e-12) continue; // end-wall fan centres
+        if (std::abs(std::abs(d.y()) - 0.15) < 1e-12) continue; // the end walls' own vertices
         rMin = std::min(rMin, rad), rMax = std::max(rMax, rad);
     }
     EXPECT_NEAR(rMax, 0.3, 1e-12) << "shell radius";

@@ -2,6 +2,7 @@
 
 #include "core/Error.hpp"
 #include "functions/HeapAngle.hpp"
+#include "functions/WallForces.hpp"
 #include "io/AtomicFile.hpp"
 #include "io/Dict.hpp"
 #include "sim/Simulation.hpp"
@@ -19,6 +20,7 @@ FunctionObject::FunctionObject(std::string name, const Dict& d) : name_(std::mov
 void FunctionObject::maybeExecute(const Simulation& sim, bool force) {
     const double t = sim.time();
     if (t == lastTime_) return;
+    if (!force) everyStep(sim);
     if (force || interval_ <= 0.0 || t >= lastTime_ + interval_ * (1.0 - 1e-9)) {
         execute(sim);
         lastTime_ = t;
@@ -70,6 +72,8 @@ const std::vector<std::pair<std::string, FunctionObjectFactory>>& functionObject
                       const Dict& d) { return std::make_unique<EnergyFunction>(n, d); }},
         {"heapAngle", [](const std::string& n,
                          const Dict& d) { return std::make_unique<HeapAngleFunction>(n, d); }},
+        {"wallForces", [](const std::string& n,
+                          const Dict& d) { return std::make_unique<WallForcesFunction>(n, d); }},
     };
     return table;
 }

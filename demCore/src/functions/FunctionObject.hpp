@@ -29,6 +29,8 @@ class FunctionObject {
     virtual void end(const Simulation& sim) { maybeExecute(sim, true); }
 
   protected:
+    /// Called after every step before the interval test (for running sums; default nothing).
+    virtual void everyStep(const Simulation& /*sim*/) {}
     virtual void execute(const Simulation& sim) = 0;
     /// Opens a .dat file (truncating) with a '#' header line of column names.
     std::ofstream openDat(const std::filesystem::path& caseDir, double startTime,

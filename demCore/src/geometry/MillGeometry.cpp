@@ -96,15 +96,29 @@ std::vector<Triangle> millTriangles(const MillSpec& m) {
         }
     }
     if (m.endWalls) {
-        // fans from the axis (the profile is star-shaped about it: lifters are radial bars)
-        const Eigen::Vector2d o(0, 0);
-        for (std::size_t k = 0; k < n; ++k) {
-            const Eigen::Vector2d& a = poly[k];
-            const Eigen::Vector2d& b = poly[(k + 1) % n];
-            out.push_back(
-                {place(o, -0.5 * m.length), place(a, -0.5 * m.length), place(b, -0.5 * m.length)});
-            out.push_back(
-                {place(o, 0.5 * m.length), place(b, 0.5 * m.length), place(a, 0.5 * m.length)});
+        // rings of the profile scaled towards the axis (it is star-shaped about it: lifters
+        // are radial bars), so that the end walls' triangles are no bigger than the shell's
+        // and the search grid stays fine; a fan closes the innermost ring
+        const int rings = std::max(1, static_cast<int>(std::round(0.5 * m.diameter / facet)));
+        auto ring = [&](int r, std::size_t k) -> Eigen::Vector2d {
+            return (static_cast<double>(r) / rings) * poly[k % n];
+        };
+        for (const double s : {-0.5 * m.length, 0.5 * m.length}) {
+            const bool low = s < 0.0; // facing +axis at the low end, -axis at the high end
+            auto tri = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                           const Eigen::Vector2d& c) {
+                if (low)
+                    out.push_back({place(a, s), place(b, s), place(c, s)});
+                else
+                    out.push_back({place(a, s), place(c, s), place(b, s)});
+            };
+            for (std::size_t k = 0; k < n; ++k) {
+                tri(Eigen::Vector2d(0, 0), ring(1, k), ring(1, k + 1));
+                for (int r = 1; r < rings; ++r) {
+                    tri(ring(r, k), ring(r + 1, k), ring(r + 1, k + 1));
+                    tri(ring(r, k), ring(r + 1, k + 1), ring(r, k + 1));
+                }
+            }
         }
     }
     return out;

@@ -229,6 +229,7 @@ void writeRestartData(const fs::path& file, const Simulation& sim, const Restart
     o.vec(wr);
     o.pod(sim.tally());
     o.pod(sim.lastSortStep());
+    o.pod(sim.wallTravel());
     o.pod(sim.contactStats());
     o.vec(sim.wallForces());
     o.vec(sim.wallTorques());
@@ -322,6 +323,7 @@ void readRestart(const fs::path& file, Simulation& sim, RestartExtras& extras) {
                              Vec3(r.normal[0], r.normal[1], r.normal[2])});
     sim.tally() = in.pod<EnergyTally>();
     sim.setLastSortStep(in.pod<std::int64_t>());
+    sim.setWallTravel(in.pod<double>());
     const auto stats = in.pod<ContactStats>();
     auto wf = in.vec<Vec3>();
     auto wt = in.vec<Vec3>();

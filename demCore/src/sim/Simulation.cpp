@@ -155,7 +155,15 @@ void Simulation::computeForces() {
         p.force[i] = p.mass[i] * gravity;
         p.torque[i].setZero();
     }
+    // moving meshes: their candidates hold until the surface can have moved half a skin (the
+    // particles have the other half)
+    double wallSpeed = 0.0;
+    for (const auto& w : walls)
+        wallSpeed = std::max(wallSpeed, w->surfaceSpeedBound());
+    wallTravel_ += dt * wallSpeed;
+    if (wallTravel_ > 0.5 * skin) forceRebuild_ = true;
     if (forceRebuild_ || nlist_.needsRebuild(p)) {
+        wallTravel_ = 0.0;
         const auto now = static_cast<std::int64_t>(step_);
         if (sortInterval > 0 && now - lastSortStep_ >= sortInterval) {
             sortByCell();

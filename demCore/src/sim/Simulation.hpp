@@ -114,6 +114,9 @@ class Simulation {
     /// step of the last spatial re-order (restart state)
     std::int64_t lastSortStep() const { return lastSortStep_; }
     void setLastSortStep(std::int64_t s) { lastSortStep_ = s; }
+    /// how far moving meshes can have moved since the last rebuild (restarts keep it)
+    double wallTravel() const { return wallTravel_; }
+    void setWallTravel(double d) { wallTravel_ = d; }
 
     /// Restart support: puts back what the last force evaluation left behind.
     void restoreStepState(const ContactStats& s, std::vector<Vec3> wallForce,
@@ -158,6 +161,7 @@ class Simulation {
     double time_ = 0.0;
     std::uint64_t step_ = 0;
     bool forceRebuild_ = true;
+    double wallTravel_ = 0.0; ///< how far moving meshes can have moved since the last build
     std::int64_t lastSortStep_ = std::numeric_limits<std::int64_t>::min() / 2;
     std::mt19937_64 rng_{12345};
 };

@@ -1,10 +1,19 @@
 #include "walls/MeshWall.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace dem {
 
 MeshWall::MeshWall(std::string name, int material, Motion m, TriangleMesh mesh)
     : Wall(std::move(name), material, m), mesh_(std::move(mesh)) {
+    for (std::size_t v = 0; v < mesh_.nVertices(); ++v)
+        reach_ = std::max(reach_, (mesh_.vertex(v) - motion_.origin).norm());
     moved(0.0);
+}
+
+double MeshWall::surfaceSpeedBound() const {
+    return motion_.displacementRateAt(time_).norm() + std::abs(motion_.omega) * reach_;
 }
 
 void MeshWall::moved(double t) {

@@ -17,8 +17,10 @@ class MeshWall final : public Wall {
   public:
     MeshWall(std::string name, int material, Motion m, TriangleMesh mesh);
     std::string kind() const override { return "mesh"; }
-    /// moving meshes are searched afresh every step (a mill's lifters sweep through the charge)
-    bool shapeMoves() const override { return motion_.moves(); }
+    /// A moving mesh keeps its candidates (found within the skin) until its surface can have
+    /// moved half a skin: then everything is rebuilt (Simulation). Searching every particle
+    /// against the mesh every step would cost more than the whole contact sweep.
+    double surfaceSpeedBound() const override;
     bool historyFollowsSurface() const override { return true; }
     /// Spheres only for now (superquadrics are judged by their bounding sphere when margin > 0,
     /// the candidate search; the case reader refuses superquadrics with mesh walls).
@@ -34,6 +36,7 @@ class MeshWall final : public Wall {
     TriangleMesh mesh_;
     Mat3 rotation_ = Mat3::Identity(); ///< of the reference geometry, now
     Vec3 centre_ = Vec3::Zero();       ///< where the motion's origin is now
+    double reach_ = 0.0;               ///< farthest vertex from the motion's origin
 };
 
 } // namespace dem

@@ -263,19 +263,27 @@ int TriangleMesh::nearestPoints(const Vec3& c, double reach, MeshPoint* out, int
         i1[k] = std::clamp(static_cast<int>(std::floor((c[k] + reach - lo_[k]) / cell_)), 0,
                            dims_[k] - 1);
     }
-    // candidate triangles (a triangle spanning several cells is met more than once)
+    // candidate triangles, each once: a triangle spanning several cells is met more than once,
+    // so each query stamps what it has seen (per thread; the stamp is unique per query, so one
+    // array serves every mesh)
+    thread_local std::vector<std::uint64_t> seen;
+    thread_local std::uint64_t query = 0;
     thread_local std::vector<std::int32_t> cand;
+    if (seen.size() < tri_.size()) seen.resize(tri_.size(), 0);
+    ++query;
     cand.clear();
     for (int z = i0[2]; z <= i1[2]; ++z)
         for (int y = i0[1]; y <= i1[1]; ++y)
             for (int x = i0[0]; x <= i1[0]; ++x) {
                 const std::size_t cell =
                     (static_cast<std::size_t>(z) * dims_[1] + y) * dims_[0] + x;
-                cand.insert(cand.end(), cellTri_.begin() + cellStart_[cell],
-                            cellTri_.begin() + cellStart_[cell + 1]);
+                for (std::uint32_t k = cellStart_[cell]; k < cellStart_[cell + 1]; ++k) {
+                    const std::int32_t t = cellTri_[k];
+                    if (seen[static_cast<std::size_t>(t)] == query) continue;
+                    seen[static_cast<std::size_t>(t)] = query;
+                    cand.push_back(t);
+                }
             }
-    std::sort(cand.begin(), cand.end());
-    cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
 
     thread_local std::vector<MeshPoint> found;
     found.clear();

@@ -56,6 +56,11 @@ class Wall {
     /// its own axis does not): such a wall's candidate contacts are found afresh every step.
     virtual bool shapeMoves() const { return false; }
 
+    /// A bound on how fast any point of the surface moves now, for walls that move their shape
+    /// but are not searched every step (meshes): the driver rebuilds the candidate lists once
+    /// the surface can have moved half a skin since the last build. 0: nothing to track.
+    virtual double surfaceSpeedBound() const { return 0.0; }
+
     /// Most touches one particle can have with one wall.
     static constexpr int kMaxTouches = 4;
 
