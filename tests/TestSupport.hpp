@@ -4,7 +4,9 @@
 #include "contact/HertzMindlin.hpp"
 #include "contact/LinearSpringDashpot.hpp"
 #include "creation/ParticleCreation.hpp"
+#include "geometry/MillGeometry.hpp"
 #include "sim/Simulation.hpp"
+#include "walls/MeshWall.hpp"
 
 #include <cstdlib>
 #include <filesystem>
@@ -63,6 +65,23 @@ inline void fillBoxedGas(dem::Simulation& s, double L,
     if (spinScale > 0.0)
         for (auto& w : s.particles.omega)
             w = spinScale * Vec3(nd(rng), nd(rng), nd(rng));
+}
+
+/// Adds a generated mill (axis along y through the origin, D = 0.3 m) of the given length and
+/// lifters to s, turning at omega (rad/s) about +y; wall material 1.
+inline void addTurningMill(dem::Simulation& s, double length, const dem::LifterSpec& lifters,
+                           double omega) {
+    dem::MillSpec m;
+    m.diameter = 0.3;
+    m.length = length;
+    m.axis = dem::Vec3::UnitY();
+    m.lifters = lifters;
+    dem::Motion mo;
+    mo.kind = dem::Motion::Kind::Rotation;
+    mo.axis = dem::Vec3::UnitY();
+    mo.omega = omega;
+    s.walls.push_back(
+        std::make_unique<dem::MeshWall>("mill", 1, mo, dem::TriangleMesh(dem::millTriangles(m))));
 }
 
 /// A fresh empty directory under the build tree's temp area.

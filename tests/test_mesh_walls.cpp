@@ -274,6 +274,7 @@ struct MillBall {
     double highestContact = 0.0; ///< angle from the bottom, degrees, of the highest contact
     double inContact = 0.0;      ///< fraction of the steps with a contact
     double lowest = 1e9;         ///< least distance of its centre from the axis
+    std::size_t missed = 0;      ///< steps where the sweep's contacts differ from a fresh search
 };
 
 /// A steel ball in a small mill with six lifters turning at a fraction of the critical speed:
@@ -282,29 +283,24 @@ MillBall ballInMill(double criticalFraction) {
     auto s = demtest::makeSim(7800.0);
     s->gravity = Vec3(0, 0, -9.81);
     demtest::setLinearLaw(*s, 2e5, 0.3, 0.6);
-    MillSpec m;
-    m.diameter = 0.3;
-    m.length = 0.06;
-    m.axis = Vec3::UnitY();
-    m.lifters = {6, 0.025, 0.012, 10.0};
     const double r = 0.01, R = 0.15;
-    const double wc = std::sqrt(9.81 / (R - r));
-    Motion mo;
-    mo.kind = Motion::Kind::Rotation;
-    mo.axis = Vec3::UnitY();
-    mo.omega = criticalFraction * wc;
-    s->walls.push_back(std::make_unique<MeshWall>("mill", 1, mo, TriangleMesh(millTriangles(m))));
+    const double omega = criticalFraction * std::sqrt(9.81 / (R - r));
+    demtest::addTurningMill(*s, 0.06, {6, 0.025, 0.012, 10.0}, omega);
     s->particles.addSphere(0, 0, r, 7800.0, Vec3(0.0, 0.0, -R + r + 0.03));
     s->dt = s->minCollisionTime(1.0) / 30.0;
     s->skin = 0.002;
     s->initialise();
-    const double period = 2 * kPi / mo.omega;
+    const double period = 2 * kPi / omega;
     MillBall b;
     std::size_t steps = 0, touching = 0;
     while (s->time() < 5 * period) {
         s->step();
         if (s->time() < 2 * period) continue;
         ++steps;
+        // the moving mesh's candidates are kept between rebuilds: no touch may go unseen
+        WallTouch fresh[Wall::kMaxTouches];
+        const int n = s->walls[0]->touchesOf(s->particles, 0, fresh, 0.0);
+        b.missed += static_cast<std::size_t>(n) != s->contactStats().wallContacts;
         const Vec3 x = s->particles.x[0];
         b.lowest = std::min(b.lowest, std::hypot(x.x(), x.z()));
         if (s->contactStats().wallContacts == 0) continue;
@@ -329,4 +325,36 @@ TEST(MeshWall, BallCentrifugesAboveCriticalSpeedOnly) {
     EXPECT_GT(fast.inContact, 0.5);
     EXPECT_LT(slow.highestContact, 160.0);
     EXPECT_LT(slow.lowest, R - r - h);
+    EXPECT_EQ(fast.missed, 0u);
+    EXPECT_EQ(slow.missed, 0u);
+}
+
+TEST(MeshWall, TurningLiftersFindABallAtRest) {
+    // No gravity: the ball never moves until a lifter reaches it, so nothing but the mesh's own
+    // travel can trigger the rebuild that makes it a candidate. Every step, the sweep's touches
+    // must equal a fresh search, and the lifter must strike the ball.
+    auto s = demtest::makeSim(7800.0);
+    demtest::setLinearLaw(*s, 2e5, 0.3, 0.6);
+    const double omega = 5.0;
+    demtest::addTurningMill(*s, 0.06, {6, 0.025, 0.012, 10.0}, omega);
+    // in the lifters' band, half way between two of them (lifters at multiples of 60 degrees)
+    const double rad = 0.15 - 0.0125, a = 30.0 * kPi / 180.0;
+    // (the profile's angle 0 lies along one axis square to the mill's; 30 degrees from it in
+    // the x-z plane is between lifters whichever that is, as they are 60 degrees apart)
+    s->particles.addSphere(0, 0, 0.004, 7800.0, Vec3(rad * std::cos(a), 0.0, rad * std::sin(a)));
+    s->dt = s->minCollisionTime(1.0) / 30.0;
+    s->skin = 0.001;
+    s->initialise();
+    ASSERT_EQ(s->contactStats().wallContacts, 0u) << "starts clear of the lifters";
+    std::size_t missed = 0, touched = 0;
+    while (s->time() < 2 * kPi / 6 / omega) { // a sixth of a turn: one lifter passes
+        s->step();
+        WallTouch fresh[Wall::kMaxTouches];
+        const int n = s->walls[0]->touchesOf(s->particles, 0, fresh, 0.0);
+        missed += static_cast<std::size_t>(n) != s->contactStats().wallContacts;
+        touched += s->contactStats().wallContacts;
+    }
+    EXPECT_EQ(missed, 0u);
+    EXPECT_GT(touched, 0u) << "a lifter struck the ball";
+    EXPECT_GT(s->particles.v[0].norm(), 0.1) << "and set it moving";
 }
