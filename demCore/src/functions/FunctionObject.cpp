@@ -55,9 +55,10 @@ void EnergyFunction::start(const Simulation& sim, const fs::path& caseDir) {
 void EnergyFunction::execute(const Simulation& sim) {
     const EnergyBudget e = sim.energy();
     const ContactStats& c = sim.contactStats();
-    // balance = what is left + what was dissipated - what walls put in: constant when the
-    // books close
-    const double balance = e.total() + e.tally.dissipated() - e.tally.wallWork;
+    // balance = what is left + what was dissipated - what walls put in, less what inlets
+    // brought and plus what outlets took away: constant when the books close
+    const double balance =
+        e.total() + e.tally.dissipated() - e.tally.wallWork - e.tally.inserted + e.tally.removed;
     out_ << sim.time() << " " << e.translational << " " << e.rotational << " " << e.potential << " "
          << e.elastic << " " << e.total() << " " << e.tally.normalDamping << " "
          << e.tally.tangentialDamping << " " << e.tally.friction << " " << e.tally.rolling << " "

@@ -80,6 +80,10 @@ int runCase(Case& c, const RunOptions& opt) {
     for (int k = 0; k < 5; ++k)
         if (extras.count(shapeKeys[k])) shapeCount[k] = extras[shapeKeys[k]];
 
+    for (auto& e : sim.exchanges) {
+        if (opt.restart) e->load(extras);
+        e->start(sim, c.dir);
+    }
     SnapshotWriter snaps(c.dir / "particles");
     snaps.start(opt.restart, sim.time());
     for (auto& f : rc.functions)
@@ -122,6 +126,8 @@ int runCase(Case& c, const RunOptions& opt) {
         extras["overlapMax"] = overlapMax;
         for (int k = 0; k < 5; ++k)
             extras[shapeKeys[k]] = shapeCount[k];
+        for (const auto& e : sim.exchanges)
+            e->save(extras);
         writeRestart(c.dir / "restart", sim, extras);
     };
 
@@ -211,6 +217,8 @@ int runCase(Case& c, const RunOptions& opt) {
                 << shapeCount[1] / std::max(shapeCount[0], 1.0)
                 << " support evaluations per pair examined, " << shapeCount[2] << " fell back, "
                 << shapeCount[3] << " unresolved\n";
+        for (const auto& x : sim.exchanges)
+            log << "  " << x->summary(sim) << "\n";
         const EnergyBudget e = sim.energy();
         log << "  energy       kinetic " << e.translational + e.rotational << " J";
         if (sim.trackEnergy)

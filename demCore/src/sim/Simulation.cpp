@@ -53,6 +53,10 @@ double Simulation::minCollisionTime(double impactSpeed) const {
         minMass[t] = std::min(minMass[t], collisionMass(particles, i));
         minRadius[t] = std::min(minRadius[t], particles.radius[i]);
     }
+    for (const ExpectedParticle& e : expected_) {
+        minMass[e.type] = std::min(minMass[e.type], e.mass);
+        minRadius[e.type] = std::min(minRadius[e.type], e.radius);
+    }
     double tc = std::numeric_limits<double>::infinity();
     for (std::size_t a = 0; a < nm; ++a) {
         if (!std::isfinite(minMass[a])) continue;
@@ -115,11 +119,21 @@ void Simulation::step() {
     ++step_;
     for (auto& w : walls)
         w->setTime(time_);
+    // inlets and outlets act on the drifted state, before its forces
+    const ParticleId firstNew = p.nextId();
+    bool changed = false;
+    for (auto& e : exchanges)
+        changed |= e->apply(*this);
+    if (changed) forceRebuild_ = true;
 
     computeForces();
 
+    // the closing half kick; a particle created in this step starts at t(n+1) with its own
+    // velocity, so it has no half step to close
+    const std::size_t nNow = p.nOwned();
 #pragma omp parallel for schedule(static) num_threads(nThreads_)
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < nNow; ++i) {
+        if (changed && p.id[i] >= firstNew) continue;
         p.v[i] += h * p.invMass[i] * p.force[i];
         if (p.isSphere(i))
             p.omega[i] += h * p.invInertia[i] * p.torque[i];
@@ -448,17 +462,25 @@ void Simulation::bookEnergy() {
     }
 }
 
+double Simulation::rotationalEnergy(std::size_t i) const {
+    const ParticleStore& p = particles;
+    if (p.isSphere(i)) return 0.5 / p.invInertia[i] * p.omega[i].squaredNorm();
+    const Vec3 wb = p.q[i].conjugate() * p.omega[i];
+    return 0.5 * wb.dot(p.principalInertia(i).cwiseProduct(wb));
+}
+
+double Simulation::mechanicalEnergy(std::size_t i) const {
+    const ParticleStore& p = particles;
+    return 0.5 * p.mass[i] * p.v[i].squaredNorm() + rotationalEnergy(i) -
+           p.mass[i] * gravity.dot(p.x[i]);
+}
+
 EnergyBudget Simulation::energy() const {
     EnergyBudget b{0, 0, 0, stats_.elasticEnergy, tally_};
     const ParticleStore& p = particles;
     for (std::size_t i = 0; i < p.nOwned(); ++i) {
         b.translational += 0.5 * p.mass[i] * p.v[i].squaredNorm();
-        if (p.isSphere(i)) {
-            b.rotational += 0.5 / p.invInertia[i] * p.omega[i].squaredNorm();
-        } else {
-            const Vec3 wb = p.q[i].conjugate() * p.omega[i];
-            b.rotational += 0.5 * wb.dot(p.principalInertia(i).cwiseProduct(wb));
-        }
+        b.rotational += rotationalEnergy(i);
         b.potential -= p.mass[i] * gravity.dot(p.x[i]);
     }
     return b;

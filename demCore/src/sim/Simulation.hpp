@@ -12,6 +12,7 @@
 #include "neighbour/NeighbourList.hpp"
 #include "particles/ParticleStore.hpp"
 #include "sim/PairSweep.hpp"
+#include "sim/ParticleExchange.hpp"
 #include "walls/Wall.hpp"
 #include "walls/WallContactList.hpp"
 
@@ -33,7 +34,8 @@ struct EnergyTally {
     double friction = 0.0;
     double rolling = 0.0;
     double wallWork = 0.0; ///< work done on the particles by moving walls
-    double removed = 0.0;  ///< energy carried out by removed particles (outlets, later)
+    double removed = 0.0;  ///< mechanical energy carried out by removed particles (outlets)
+    double inserted = 0.0; ///< mechanical energy brought in by created particles (inlets)
     double dissipated() const { return normalDamping + tangentialDamping + friction + rolling; }
 };
 
@@ -57,6 +59,8 @@ class Simulation {
     std::vector<std::unique_ptr<ContactLaw>> laws;
     std::vector<int> lawIndex;
     std::vector<std::unique_ptr<Wall>> walls;
+    /// inlets and outlets, applied in this order every step after the drift
+    std::vector<std::unique_ptr<ParticleExchange>> exchanges;
     ParticleStore particles;
 
     Vec3 gravity = Vec3(0, 0, -9.81);
@@ -91,6 +95,18 @@ class Simulation {
     const EnergyTally& tally() const { return tally_; }
     EnergyTally& tally() { return tally_; }
     const ContactStats& contactStats() const { return stats_; }
+    /// kinetic (both kinds) plus potential energy of particle i, J
+    double mechanicalEnergy(std::size_t i) const;
+    double rotationalEnergy(std::size_t i) const;
+    /// A particle that will appear later (an inlet's lightest): the time step allows for it.
+    struct ExpectedParticle {
+        int type;
+        double mass, radius;
+    };
+    void expectParticle(int type, double mass, double radius) {
+        expected_.push_back({type, mass, radius});
+    }
+    const std::vector<ExpectedParticle>& expectedParticles() const { return expected_; }
     EnergyBudget energy() const;
 
     NeighbourList& neighbourList() { return nlist_; }
@@ -161,6 +177,7 @@ class Simulation {
     double time_ = 0.0;
     std::uint64_t step_ = 0;
     bool forceRebuild_ = true;
+    std::vector<ExpectedParticle> expected_;
     double wallTravel_ = 0.0; ///< how far moving meshes can have moved since the last build
     std::int64_t lastSortStep_ = std::numeric_limits<std::int64_t>::min() / 2;
     std::mt19937_64 rng_{12345};
