@@ -6,6 +6,7 @@
 // dimensions asked for; a ball in a mill centrifuges above critical speed and not below.
 #include "TestSupport.hpp"
 #include "core/Error.hpp"
+#include "geometry/HopperGeometry.hpp"
 #include "geometry/MillGeometry.hpp"
 #include "walls/MeshWall.hpp"
 #include "walls/StlFile.hpp"
@@ -357,4 +358,54 @@ TEST(MeshWall, TurningLiftersFindABallAtRest) {
     EXPECT_EQ(missed, 0u);
     EXPECT_GT(touched, 0u) << "a lifter struck the ball";
     EXPECT_GT(s->particles.v[0].norm(), 0.1) << "and set it moving";
+}
+
+TEST(HopperGeometry, GeneratedHoppersHaveTheRequestedShape) {
+    for (const auto kind : {HopperSpec::Kind::Conical, HopperSpec::Kind::Wedge}) {
+        HopperSpec h;
+        h.kind = kind;
+        h.outlet = Vec3(0.1, 0.2, 0.3);
+        h.outletSize = 0.025;
+        h.length = 0.08;
+        h.halfAngle = 30.0;
+        h.height = 0.05;
+        h.binHeight = 0.04;
+        const std::vector<Triangle> tris = hopperTriangles(h);
+        const TriangleMesh mesh(tris);
+        const MeshReport r = mesh.check();
+        EXPECT_TRUE(r.degenerate.empty());
+        EXPECT_TRUE(r.nonManifold.empty());
+        const double top = 0.0125 + 0.05 * std::tan(30.0 * kPi / 180.0);
+        EXPECT_NEAR(hopperTopHalfSize(h), top, 1e-15);
+        // open only along the outlet and the top rim; every normal faces the inside
+        const Vec3 inside = h.outlet + Vec3(0, 0, 0.06);
+        for (std::size_t t = 0; t < mesh.nTriangles(); ++t) {
+            const Vec3 centre =
+                (mesh.vertex(mesh.triangle(t)[0]) + mesh.vertex(mesh.triangle(t)[1]) +
+                 mesh.vertex(mesh.triangle(t)[2])) /
+                3.0;
+            EXPECT_GT((inside - centre).dot(mesh.normal(t)), 0.0) << "triangle " << t;
+        }
+        for (const std::int32_t t : r.openEdges) {
+            double zMin = 1e9, zMax = -1e9;
+            for (int k = 0; k < 3; ++k) {
+                const double z = mesh.vertex(mesh.triangle(t)[k]).z() - h.outlet.z();
+                zMin = std::min(zMin, z), zMax = std::max(zMax, z);
+            }
+            EXPECT_TRUE(zMin < 1e-12 || zMax > 0.09 - 1e-12) << "open edge inside, triangle " << t;
+        }
+        // the walls make the requested angle: a vertex at mid-height of the cone sits at the
+        // radius (or half-width) the angle gives
+        double rAtMid = -1;
+        for (std::size_t v = 0; v < mesh.nVertices(); ++v) {
+            const Vec3 d = mesh.vertex(v) - h.outlet;
+            if (std::abs(d.z() - 0.025) > 1e-3) continue;
+            const double rr =
+                kind == HopperSpec::Kind::Conical ? std::hypot(d.x(), d.y()) : std::abs(d.x());
+            const double expected = 0.0125 + d.z() * std::tan(30.0 * kPi / 180.0);
+            EXPECT_NEAR(rr, expected, 1e-12);
+            rAtMid = rr;
+        }
+        EXPECT_GT(rAtMid, 0.0) << "a ring near mid-height";
+    }
 }

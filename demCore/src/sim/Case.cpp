@@ -5,6 +5,7 @@
 #include "creation/Inlet.hpp"
 #include "creation/Outlet.hpp"
 #include "creation/ParticleCreation.hpp"
+#include "geometry/HopperGeometry.hpp"
 #include "geometry/MillGeometry.hpp"
 #include "io/Dict.hpp"
 #include "walls/MeshWall.hpp"
@@ -122,6 +123,7 @@ Motion readMotion(const Dict& w, const Vec3& defOrigin, const Vec3& defAxis, dou
         m.kind = Motion::Kind::Translation;
         m.velocity = d.getVec3("velocity");
     }
+    if (type == "vibration" || type == "translation") m.start = d.getNonNegative("start", 0.0);
     d.rejectUnknown();
     return m;
 }
@@ -182,9 +184,12 @@ MillSpec readMill(const Dict& w) {
 /// A mesh wall from triangles: checks the mesh (warnings name triangles), writes it as STL if
 /// asked ('writeStl', relative to the case), and places it under its motion.
 void addMeshWall(const Dict& w, Simulation& sim, const fs::path& caseDir, const std::string& name,
-                 int mat, std::vector<Triangle> tris, const Motion& motion) {
+                 int mat, std::vector<Triangle> tris, const Motion& motion,
+                 bool openByDesign = false) {
     TriangleMesh mesh(tris);
-    for (const std::string& line : mesh.check().warnings("wall '" + name + "'"))
+    MeshReport report = mesh.check();
+    if (openByDesign) report.openEdges.clear(); // a hopper's outlet and top are meant to be open
+    for (const std::string& line : report.warnings("wall '" + name + "'"))
         std::cerr << "Warning: " << line << "\n";
     if (w.has("writeStl")) {
         fs::path f = w.getString("writeStl");
@@ -201,7 +206,8 @@ void readWalls(const Dict& root, Simulation& sim, double meanRadius, const fs::p
     for (const Dict& w : root.list("walls")) {
         const std::string name = w.getString("name");
         if (!names.insert(name).second) w.fail("name", "a name not used by another wall");
-        const std::string type = w.getChoice("type", {"plane", "box", "cylinder", "mesh", "mill"});
+        const std::string type =
+            w.getChoice("type", {"plane", "box", "cylinder", "mesh", "mill", "hopper"});
         const int mat = materialRef(w, "material", sim);
         if (type == "plane") {
             const Vec3 pt = w.getVec3("point");
@@ -235,6 +241,24 @@ void readWalls(const Dict& root, Simulation& sim, double meanRadius, const fs::p
             applyTransform(w, tris);
             const Motion m = readMotion(w, Vec3::Zero(), Vec3::UnitZ(), 0.0, sim, meanRadius);
             addMeshWall(w, sim, caseDir, name, mat, std::move(tris), m);
+        } else if (type == "hopper") {
+            HopperSpec h;
+            const std::string shape = w.getChoice("shape", {"conical", "wedge"});
+            h.kind = shape == "conical" ? HopperSpec::Kind::Conical : HopperSpec::Kind::Wedge;
+            h.outlet = w.getVec3("outlet", Vec3::Zero());
+            if (h.kind == HopperSpec::Kind::Conical) {
+                h.outletSize = w.getPositive("outletDiameter");
+            } else {
+                h.outletSize = w.getPositive("outletWidth");
+                h.length = w.getPositive("length");
+            }
+            h.halfAngle = w.getInRange("halfAngle", 1.0, 85.0);
+            h.height = w.getPositive("height");
+            h.binHeight = w.getNonNegative("binHeight", 0.0);
+            h.segments = static_cast<int>(w.getInt("segments", 64));
+            if (h.segments < 12) w.fail("segments", "at least 12 facets around the hopper");
+            const Motion m = readMotion(w, h.outlet, Vec3::UnitZ(), 0.0, sim, meanRadius);
+            addMeshWall(w, sim, caseDir, name, mat, hopperTriangles(h), m, true);
         } else { // mill
             const MillSpec spec = readMill(w);
             const Motion m =

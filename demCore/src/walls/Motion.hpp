@@ -3,7 +3,7 @@
 // translation), or both; the wall's velocity enters every contact's relative velocity.
 //
 //   x(t) = origin + d(t) + R(t) (x_ref - origin),   R(t) = rotation by omega t about axis
-//   d(t) = sum_k A_k sin(2 pi f t + phi_k) e_k + v_T t
+//   d(t) = sum_k A_k sin(2 pi f s + phi_k) e_k + v_T s,   s = max(t - start, 0)
 //
 // Linear vibration along a throw angle theta (x-z plane): A = A0 (cos theta, 0, sin theta), phi =
 // 0; circular: equal amplitudes on two axes a quarter period apart; elliptical: unequal ones.
@@ -12,6 +12,7 @@
 #include "core/Types.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 namespace dem {
@@ -26,6 +27,7 @@ struct Motion {
     Vec3 phase = Vec3::Zero();     ///< vibration phase per world axis, rad
     double frequency = 0.0;        ///< vibration frequency, Hz
     Vec3 velocity = Vec3::Zero();  ///< steady translation, m/s
+    double start = 0.0;            ///< the displacement begins at this time (a gate opening)
 
     bool rotates() const { return omega != 0.0; }
     bool displaces() const {
@@ -35,6 +37,7 @@ struct Motion {
 
     /// displacement of the reference geometry at time t
     Vec3 displacementAt(double t) const {
+        t = std::max(t - start, 0.0);
         Vec3 d = velocity * t;
         if (frequency != 0.0)
             for (int k = 0; k < 3; ++k)
@@ -42,6 +45,8 @@ struct Motion {
         return d;
     }
     Vec3 displacementRateAt(double t) const {
+        if (t < start) return Vec3::Zero();
+        t -= start;
         Vec3 v = velocity;
         if (frequency != 0.0) {
             const double w = 2.0 * kPi * frequency;
