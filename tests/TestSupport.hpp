@@ -8,6 +8,8 @@
 #include "sim/Simulation.hpp"
 #include "walls/MeshWall.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -112,6 +114,33 @@ inline std::string shellQuote(const std::string& s) {
 inline int shell(const std::string& cmd) {
     const int st = std::system(cmd.c_str());
     return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+/// Copies tutorial `name` (under tutorials/) into a fresh directory, replacing the text `from`
+/// by `to` in its dem.yaml (e.g. a shorter endTime; empty `from`: as it is), and runs demRun on
+/// it; returns the directory. A failed run fails the calling test with the run's log.
+inline std::filesystem::path runTutorialCopy(const std::string& name, const std::string& from = "",
+                                             const std::string& to = "") {
+    namespace fs = std::filesystem;
+    const fs::path src = fs::path(DEM_SOURCE_DIR) / "tutorials" / name;
+    std::string tag = name;
+    for (char& c : tag)
+        if (c == '/') c = '_';
+    const fs::path dir = freshDir("tutorial_" + tag);
+    std::string yaml = readText(src / "dem.yaml");
+    if (!from.empty()) {
+        const auto at = yaml.find(from);
+        if (at == std::string::npos)
+            ADD_FAILURE() << "'" << from << "' not in " << name;
+        else
+            yaml.replace(at, from.size(), to);
+    }
+    std::ofstream(dir / "dem.yaml") << yaml;
+    const std::string cmd = shellQuote(DEM_RUN_EXE) + " " + shellQuote(dir.string()) + " > " +
+                            shellQuote((dir / "log").string()) + " 2>&1";
+    if (shell(cmd) != 0)
+        ADD_FAILURE() << "demRun failed on " << name << ":\n" << readText(dir / "log");
+    return dir;
 }
 
 } // namespace demtest

@@ -27,14 +27,7 @@ double slope(const std::vector<double>& x, const std::vector<double>& y, std::si
 } // namespace
 
 TEST(Hopper, DischargesSteadilyAtTheBeverlooRate) {
-    namespace fs = std::filesystem;
-    const fs::path src = fs::path(DEM_SOURCE_DIR) / "tutorials" / "dry" / "hopper";
-    const fs::path dir = demtest::freshDir("hopper_tutorial");
-    fs::copy_file(src / "dem.yaml", dir / "dem.yaml");
-    const std::string cmd = demtest::shellQuote(DEM_RUN_EXE) + " " +
-                            demtest::shellQuote(dir.string()) + " -quiet > " +
-                            demtest::shellQuote((dir / "log").string()) + " 2>&1";
-    ASSERT_EQ(demtest::shell(cmd), 0) << demtest::readText(dir / "log");
+    const auto dir = demtest::runTutorialCopy("dry/hopper");
     std::ifstream in(dir / "postProcessing" / "discharge" / "0" / "removed.dat");
     std::string header;
     std::getline(in, header);

@@ -8,6 +8,7 @@
 #include "core/Error.hpp"
 #include "geometry/HopperGeometry.hpp"
 #include "geometry/MillGeometry.hpp"
+#include "geometry/ScreenDeckGeometry.hpp"
 #include "walls/MeshWall.hpp"
 #include "walls/StlFile.hpp"
 #include "walls/TriangleMesh.hpp"
@@ -408,4 +409,50 @@ TEST(HopperGeometry, GeneratedHoppersHaveTheRequestedShape) {
         }
         EXPECT_GT(rAtMid, 0.0) << "a ring near mid-height";
     }
+}
+
+TEST(ScreenDeckGeometry, DeckHasTheRequestedApertureAndOpenArea) {
+    for (const bool slotted : {false, true}) {
+        ScreenDeckSpec s;
+        s.width = 0.06;
+        s.panels = {{0.12, 22.0}, {0.12, 12.0}};
+        s.slotted = slotted;
+        s.aperture = 0.006;
+        s.slotLength = 0.02;
+        s.openArea = 0.45;
+        s.thickness = 0.0; // one surface: its area is the solid part
+        const DeckLayout L = deckLayout(s);
+        EXPECT_NEAR(L.openArea, 0.45, 1e-12) << "whole cells: the open area is exact";
+        EXPECT_NEAR(L.pitchAcross - L.bar, 0.006, 1e-15);
+        EXPECT_NEAR(L.pitchAlong - L.bar, slotted ? 0.02 : 0.006, 1e-15);
+        const TriangleMesh mesh(screenDeckTriangles(s));
+        double area = 0.0, panelArea = 0.0;
+        for (std::size_t t = 0; t < mesh.nTriangles(); ++t)
+            area += mesh.area(t);
+        for (std::size_t k = 0; k < s.panels.size(); ++k)
+            panelArea += L.cellsAlong[k] * L.pitchAlong * L.width;
+        EXPECT_NEAR(1.0 - area / panelArea, 0.45, 1e-9) << "the mesh's holes are the apertures";
+        EXPECT_TRUE(mesh.check().nonManifold.empty());
+        // the panels share the vertices of their joint (no two vertices nearly coincide)
+        double closest = 1e9;
+        for (std::size_t u = 0; u < mesh.nVertices(); ++u)
+            for (std::size_t v = u + 1; v < mesh.nVertices(); ++v)
+                closest = std::min(closest, (mesh.vertex(u) - mesh.vertex(v)).norm());
+        EXPECT_GT(closest, 1e-4);
+        // the second panel slopes at 12 degrees: its top surface normals
+        int steep = 0, flat = 0;
+        for (std::size_t t = 0; t < mesh.nTriangles(); ++t) {
+            const double tilt = std::acos(std::abs(mesh.normal(t).z())) * 180.0 / kPi;
+            steep += std::abs(tilt - 22.0) < 1e-9;
+            flat += std::abs(tilt - 12.0) < 1e-9;
+        }
+        EXPECT_GT(steep, 0);
+        EXPECT_GT(flat, 0);
+        EXPECT_EQ(steep + flat, static_cast<int>(mesh.nTriangles()));
+    }
+    // thickness: the apertures get walls as deep as the deck, and the deck closes up
+    ScreenDeckSpec thick;
+    thick.thickness = 0.002;
+    const TriangleMesh m(screenDeckTriangles(thick));
+    EXPECT_TRUE(m.check().openEdges.empty()) << "a thick single panel is a closed solid";
 }

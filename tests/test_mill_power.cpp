@@ -67,18 +67,7 @@ TEST(MillPower, DrivePowerEqualsDissipationAtSteadyState) {
 TEST(MillPower, BallMillTutorialWritesPowerAndItsStl) {
     // the tutorial's own case, cut to half a second: the mill is generated and written as STL,
     // and the wallForces function object records a positive drive power
-    namespace fs = std::filesystem;
-    const fs::path src = fs::path(DEM_SOURCE_DIR) / "tutorials" / "dry" / "ballMill";
-    const fs::path dir = demtest::freshDir("ball_mill_tutorial");
-    std::string yaml = demtest::readText(src / "dem.yaml");
-    const std::string from = "endTime: 4.0";
-    ASSERT_NE(yaml.find(from), std::string::npos);
-    yaml.replace(yaml.find(from), from.size(), "endTime: 0.5");
-    std::ofstream(dir / "dem.yaml") << yaml;
-    const std::string cmd = demtest::shellQuote(DEM_RUN_EXE) + " " +
-                            demtest::shellQuote(dir.string()) + " -quiet > " +
-                            demtest::shellQuote((dir / "log").string()) + " 2>&1";
-    ASSERT_EQ(demtest::shell(cmd), 0) << demtest::readText(dir / "log");
+    const auto dir = demtest::runTutorialCopy("dry/ballMill", "endTime: 4.0", "endTime: 0.5");
     const auto stl = readStl(dir / "constant" / "mill.stl");
     EXPECT_TRUE(TriangleMesh(stl).check().warnings("mill").empty());
     std::ifstream in(dir / "postProcessing" / "power" / "0" / "mill.dat");

@@ -600,7 +600,8 @@ std::vector<std::string> checkKilledState(const fs::path& dir) {
             if (data.size() < 32 || data.compare(0, 16, trailer) != 0 ||
                 data.compare(data.size() - 16, 16, trailer) != 0)
                 errs.push_back("restart/" + n + ": incomplete (" + std::to_string(data.size()) +
-                               " bytes, no '" + std::string(dem::kRestartMagic) + "' header and trailer)");
+                               " bytes, no '" + std::string(dem::kRestartMagic) +
+                               "' header and trailer)");
         }
         if (fs::exists(rdir / "latest")) {
             const std::string latest = trim(readText(rdir / "latest"));

@@ -56,7 +56,8 @@ std::vector<std::pair<Vec3, Vec3>> run(bool hertz, bool generic, bool energy) {
     auto s = demtest::makeSim(2500.0);
     auto law = [&] {
         auto l = makeLaw(hertz);
-        return generic ? std::unique_ptr<ContactLaw>(new ThroughVtable(std::move(l))) : std::move(l);
+        return generic ? std::unique_ptr<ContactLaw>(new ThroughVtable(std::move(l)))
+                       : std::move(l);
     };
     s->setLaw(0, 0, law());
     s->setLaw(0, 1, law());
@@ -113,8 +114,7 @@ TEST_P(PairLoops, CompiledLoopMatchesGenericLoop) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Laws, PairLoops,
-                         ::testing::Combine(::testing::Bool(), ::testing::Bool()),
+INSTANTIATE_TEST_SUITE_P(Laws, PairLoops, ::testing::Combine(::testing::Bool(), ::testing::Bool()),
                          [](const auto& info) {
                              return std::string(std::get<0>(info.param) ? "hertz" : "linear") +
                                     (std::get<1>(info.param) ? "_energy" : "_noEnergy");

@@ -61,9 +61,9 @@ TEST(ParaView, OpensAndRendersSettlingBoxSnapshots) {
 
     const fs::path png = dir / "snapshots.png";
     const std::string script = std::string(DEM_SOURCE_DIR) + "/tools/paraview/checkSnapshots.py";
-    const std::string cmd = "timeout 600 xvfb-run -a pvbatch " + q(script) + " " +
-                            q(dir.string()) + " " + q(png.string()) + " > " +
-                            q((dir / "pvbatch.txt").string()) + " 2>&1";
+    const std::string cmd = "timeout 600 xvfb-run -a pvbatch " + q(script) + " " + q(dir.string()) +
+                            " " + q(png.string()) + " > " + q((dir / "pvbatch.txt").string()) +
+                            " 2>&1";
     int rc = sh(cmd);
     std::string out = readText(dir / "pvbatch.txt");
     // pvbatch under Xvfb now and then dies in the X/GL layer before or after the script ran

@@ -7,6 +7,7 @@
 #include "creation/ParticleCreation.hpp"
 #include "geometry/HopperGeometry.hpp"
 #include "geometry/MillGeometry.hpp"
+#include "geometry/ScreenDeckGeometry.hpp"
 #include "io/Dict.hpp"
 #include "walls/MeshWall.hpp"
 #include "walls/StlFile.hpp"
@@ -206,8 +207,8 @@ void readWalls(const Dict& root, Simulation& sim, double meanRadius, const fs::p
     for (const Dict& w : root.list("walls")) {
         const std::string name = w.getString("name");
         if (!names.insert(name).second) w.fail("name", "a name not used by another wall");
-        const std::string type =
-            w.getChoice("type", {"plane", "box", "cylinder", "mesh", "mill", "hopper"});
+        const std::string type = w.getChoice(
+            "type", {"plane", "box", "cylinder", "mesh", "mill", "hopper", "screenDeck"});
         const int mat = materialRef(w, "material", sim);
         if (type == "plane") {
             const Vec3 pt = w.getVec3("point");
@@ -241,6 +242,28 @@ void readWalls(const Dict& root, Simulation& sim, double meanRadius, const fs::p
             applyTransform(w, tris);
             const Motion m = readMotion(w, Vec3::Zero(), Vec3::UnitZ(), 0.0, sim, meanRadius);
             addMeshWall(w, sim, caseDir, name, mat, std::move(tris), m);
+        } else if (type == "screenDeck") {
+            ScreenDeckSpec s;
+            s.origin = w.getVec3("origin", Vec3::Zero());
+            s.width = w.getPositive("width");
+            s.panels.clear();
+            for (const Dict& pd : w.list("panels")) {
+                ScreenPanel panel;
+                panel.length = pd.getPositive("length");
+                panel.angle = pd.getInRange("angle", -79.0, 79.0);
+                pd.rejectUnknown();
+                s.panels.push_back(panel);
+            }
+            if (s.panels.empty()) w.fail("panels", "at least one panel {length, angle}");
+            const Dict ap = w.sub("aperture");
+            s.slotted = ap.getChoice("shape", {"square", "slot"}) == "slot";
+            s.aperture = ap.getPositive("size");
+            if (s.slotted) s.slotLength = ap.getPositive("slotLength");
+            s.openArea = ap.getInRange("openArea", 0.01, 0.9);
+            ap.rejectUnknown();
+            s.thickness = w.getNonNegative("thickness", 0.0);
+            const Motion m = readMotion(w, s.origin, Vec3::UnitZ(), 0.0, sim, meanRadius);
+            addMeshWall(w, sim, caseDir, name, mat, screenDeckTriangles(s), m, true);
         } else if (type == "hopper") {
             HopperSpec h;
             const std::string shape = w.getChoice("shape", {"conical", "wedge"});
