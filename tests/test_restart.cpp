@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -151,4 +152,43 @@ TEST(Restart, MissingRestartIsAClearError) {
     std::ifstream log(d / "log.run");
     std::string all((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
     EXPECT_NE(all.find("no restart found"), std::string::npos) << all;
+}
+
+TEST(Restart, MovingMeshesInletsAndOutletsContinueBitForBit) {
+    // the vibrating-screen tutorial (a vibrating mesh deck, an inlet, two outlets), 0.6 s at
+    // once and as 0.3 + 0.3 s: the same particles in the same state, and the outlets' records of
+    // the two halves together are the continuous run's
+    std::string yaml =
+        demtest::readText(fs::path(DEM_SOURCE_DIR) / "tutorials/dry/vibratingScreen/dem.yaml");
+    auto set = [&](std::string text, const std::string& from, const std::string& to) {
+        const auto at = text.find(from);
+        EXPECT_NE(at, std::string::npos) << from;
+        return text.replace(at, from.size(), to);
+    };
+    yaml = set(yaml, "restart: {interval: 0.5}", "restart: {interval: 0.3}");
+    const fs::path a = demtest::freshDir("restart_mesh_a"), b = demtest::freshDir("restart_mesh_b");
+    std::ofstream(a / "dem.yaml") << set(yaml, "endTime: 2.5", "endTime: 0.6");
+    ASSERT_EQ(run(a), 0) << demtest::readText(a / "log.run");
+    std::ofstream(b / "dem.yaml") << set(yaml, "endTime: 2.5", "endTime: 0.3");
+    ASSERT_EQ(run(b), 0) << demtest::readText(b / "log.run");
+    std::ofstream(b / "dem.yaml") << set(yaml, "endTime: 2.5", "endTime: 0.6");
+    ASSERT_EQ(run(b, "-restart"), 0) << demtest::readText(b / "log.run");
+
+    const fs::path fa = lastSnapshot(a), fb = lastSnapshot(b);
+    ASSERT_EQ(fa.filename(), fb.filename());
+    for (const char* field : {"position", "velocity", "angularVelocity", "force", "radius", "id"}) {
+        const auto da = readDataset(fa, field), db = readDataset(fb, field);
+        ASSERT_FALSE(da.empty());
+        EXPECT_TRUE(da == db) << field << " differs after restart";
+    }
+    const std::string whole = demtest::readText(a / "postProcessing/oversize/0/removed.dat");
+    std::string first = demtest::readText(b / "postProcessing/oversize/0/removed.dat");
+    // the restarted run writes under its start time (the first step at or after 0.3 s)
+    std::string second;
+    for (const auto& e : fs::directory_iterator(b / "postProcessing/oversize"))
+        if (e.path().filename() != "0") second = demtest::readText(e.path() / "removed.dat");
+    ASSERT_FALSE(second.empty());
+    second = second.substr(second.find('\n') + 1); // its own header
+    EXPECT_EQ(first + second, whole) << "removal records of the halves = the continuous run's";
+    EXPECT_GT(std::count(whole.begin(), whole.end(), '\n'), 5) << "oversize left in the run";
 }
