@@ -534,11 +534,16 @@ std::unique_ptr<Case> loadCase(const fs::path& caseDir) {
     // the mesh contact handles spheres; superquadrics against meshes are not done yet
     const bool anyMesh = std::any_of(sim.walls.begin(), sim.walls.end(),
                                      [](const auto& w) { return w->kind() == "mesh"; });
-    if (anyMesh && !sim.particles.shapes.empty())
+    const bool shapedInlet =
+        std::any_of(sim.exchanges.begin(), sim.exchanges.end(), [](const auto& e) {
+            const auto* in = dynamic_cast<const Inlet*>(e.get());
+            return in && !in->spec().shapes.spheres();
+        });
+    if (anyMesh && (!sim.particles.shapes.empty() || shapedInlet))
         throw CaseError(c->file.string() +
-                        ": walls: mesh and mill walls take spherical particles " +
-                        "only so far (this case has superquadrics); use plane, box or cylinder " +
-                        "walls with superquadrics");
+                        ": walls: triangle-mesh walls (mesh, mill, hopper, screenDeck) take " +
+                        "spherical particles only so far, and this case has or feeds " +
+                        "superquadrics; use plane, box or cylinder walls with superquadrics");
     readInteractions(root, sim);
     checkInteractionsComplete(root, sim);
 
