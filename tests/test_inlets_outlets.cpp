@@ -67,10 +67,11 @@ TEST(Inlet, DeliversItsMassRateWithoutOverlaps) {
         for (std::size_t i = 0; i < p.size(); ++i) {
             if (p.id[i] < seen) continue;
             ++created;
-            for (std::size_t j = 0; j < p.size(); ++j)
-                if (j != i)
-                    ASSERT_GE((p.x[i] - p.x[j]).norm(), p.radius[i] + p.radius[j])
-                        << "new particle " << p.id[i] << " at t " << s->time();
+            for (std::size_t j = 0; j < p.size(); ++j) {
+                if (j == i) continue;
+                ASSERT_GE((p.x[i] - p.x[j]).norm(), p.radius[i] + p.radius[j])
+                    << "new particle " << p.id[i] << " at t " << s->time();
+            }
         }
         seen = p.nextId();
     }

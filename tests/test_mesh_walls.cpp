@@ -6,6 +6,7 @@
 // dimensions asked for; a ball in a mill centrifuges above critical speed and not below.
 #include "TestSupport.hpp"
 #include "core/Error.hpp"
+#include "geometry/ChuteGeometry.hpp"
 #include "geometry/HopperGeometry.hpp"
 #include "geometry/MillGeometry.hpp"
 #include "geometry/ScreenDeckGeometry.hpp"
@@ -452,7 +453,65 @@ TEST(ScreenDeckGeometry, DeckHasTheRequestedApertureAndOpenArea) {
     }
     // thickness: the apertures get walls as deep as the deck, and the deck closes up
     ScreenDeckSpec thick;
+    thick.panels = {{0.1, 15.0}};
     thick.thickness = 0.002;
     const TriangleMesh m(screenDeckTriangles(thick));
     EXPECT_TRUE(m.check().openEdges.empty()) << "a thick single panel is a closed solid";
+}
+
+TEST(ChuteAndTerrain, GeneratedSurfacesFaceTheFlow) {
+    ChuteSpec c;
+    c.length = 0.5;
+    c.width = 0.1;
+    c.angle = 30.0;
+    c.sideHeight = 0.05;
+    const TriangleMesh chute(chuteTriangles(c));
+    EXPECT_TRUE(chute.check().degenerate.empty());
+    double floorArea = 0.0, sideArea = 0.0;
+    for (std::size_t t = 0; t < chute.nTriangles(); ++t) {
+        const Vec3& n = chute.normal(t);
+        if (n.z() > 0.5) {
+            floorArea += chute.area(t);
+            EXPECT_NEAR(std::acos(n.z()) * 180.0 / kPi, 30.0, 1e-9);
+        } else {
+            sideArea += chute.area(t);
+            EXPECT_NEAR(std::abs(n.y()), 1.0, 1e-12) << "vertical sides";
+        }
+    }
+    EXPECT_NEAR(floorArea, 0.5 * 0.1, 1e-12);
+    // vertical sides over a sloping floor: parallelograms of vertical height 0.05
+    EXPECT_NEAR(sideArea, 2 * 0.5 * 0.05 * std::cos(30.0 * kPi / 180.0), 1e-12);
+
+    // terrain: a tilted plane z = 0.2 x - 0.1 y from a height grid, read from a file
+    const auto dir = demtest::freshDir("terrain");
+    {
+        std::ofstream f(dir / "heights.txt");
+        f << "# x rows, y columns\n";
+        for (int i = 0; i < 5; ++i) {
+            for (int j = 0; j < 4; ++j)
+                f << 0.2 * (0.1 * i) - 0.1 * (0.1 * j) << " ";
+            f << "\n";
+        }
+    }
+    const auto z = readHeightGrid(dir / "heights.txt");
+    ASSERT_EQ(z.size(), 5u);
+    ASSERT_EQ(z[0].size(), 4u);
+    const TriangleMesh ground(terrainTriangles(z, 0.0, 0.0, 0.1, 0.1));
+    EXPECT_EQ(ground.nTriangles(), 2u * 4u * 3u);
+    const Vec3 n = Vec3(-0.2, 0.1, 1.0).normalized();
+    for (std::size_t t = 0; t < ground.nTriangles(); ++t)
+        EXPECT_LT((ground.normal(t) - n).norm(), 1e-12);
+    // a sphere above it touches it once, at the foot of the perpendicular
+    MeshPoint out[4];
+    const Vec3 c0(0.2, 0.15, 0.2 * 0.2 - 0.1 * 0.15);
+    ASSERT_EQ(ground.nearestPoints(c0 + 0.01 * n, 0.02, out, 4), 1);
+    EXPECT_NEAR(out[0].distance, 0.01, 1e-14);
+    // a ragged grid is refused with the line
+    std::ofstream(dir / "bad.txt") << "0 0 0\n0 0\n";
+    try {
+        readHeightGrid(dir / "bad.txt");
+        ADD_FAILURE() << "a ragged grid was read";
+    } catch (const CaseError& e) {
+        EXPECT_NE(std::string(e.what()).find("bad.txt:2"), std::string::npos) << e.what();
+    }
 }

@@ -24,7 +24,7 @@ struct ScreenPanel {
 struct ScreenDeckSpec {
     Vec3 origin = Vec3::Zero();
     double width = 0.1;
-    std::vector<ScreenPanel> panels{ScreenPanel{}};
+    std::vector<ScreenPanel> panels; ///< from the feed end; at least one
     bool slotted = false;
     double aperture = 0.005;  ///< square side, or slot width (across the flow), m
     double slotLength = 0.02; ///< slot length along the flow, m

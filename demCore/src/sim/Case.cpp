@@ -5,6 +5,7 @@
 #include "creation/Inlet.hpp"
 #include "creation/Outlet.hpp"
 #include "creation/ParticleCreation.hpp"
+#include "geometry/ChuteGeometry.hpp"
 #include "geometry/HopperGeometry.hpp"
 #include "geometry/MillGeometry.hpp"
 #include "geometry/ScreenDeckGeometry.hpp"
@@ -207,8 +208,8 @@ void readWalls(const Dict& root, Simulation& sim, double meanRadius, const fs::p
     for (const Dict& w : root.list("walls")) {
         const std::string name = w.getString("name");
         if (!names.insert(name).second) w.fail("name", "a name not used by another wall");
-        const std::string type = w.getChoice(
-            "type", {"plane", "box", "cylinder", "mesh", "mill", "hopper", "screenDeck"});
+        const std::string type = w.getChoice("type", {"plane", "box", "cylinder", "mesh", "mill",
+                                                      "hopper", "screenDeck", "chute", "terrain"});
         const int mat = materialRef(w, "material", sim);
         if (type == "plane") {
             const Vec3 pt = w.getVec3("point");
@@ -242,6 +243,41 @@ void readWalls(const Dict& root, Simulation& sim, double meanRadius, const fs::p
             applyTransform(w, tris);
             const Motion m = readMotion(w, Vec3::Zero(), Vec3::UnitZ(), 0.0, sim, meanRadius);
             addMeshWall(w, sim, caseDir, name, mat, std::move(tris), m);
+        } else if (type == "chute") {
+            ChuteSpec ch;
+            ch.origin = w.getVec3("origin", Vec3::Zero());
+            ch.length = w.getPositive("length");
+            ch.width = w.getPositive("width");
+            ch.angle = w.getInRange("angle", -88.0, 88.0);
+            ch.sideHeight = w.getNonNegative("sideHeight", 0.0);
+            ch.cell = w.getNonNegative("cell", 0.0);
+            const Motion m = readMotion(w, ch.origin, Vec3::UnitZ(), 0.0, sim, meanRadius);
+            addMeshWall(w, sim, caseDir, name, mat, chuteTriangles(ch), m, true);
+        } else if (type == "terrain") {
+            fs::path f = w.getString("file");
+            if (f.is_relative()) f = caseDir / f;
+            std::vector<std::vector<double>> z;
+            try {
+                z = readHeightGrid(f);
+            } catch (const CaseError& e) {
+                w.fail("file", std::string("a grid of heights: ") + e.what());
+            }
+            const Vec3 o = w.getVec3("origin", Vec3::Zero());
+            // spacing: one number, or [dx, dy]
+            double dx = 0, dy = 0;
+            if (w.isList("spacing")) {
+                const std::vector<double> sp = w.getDoubleList("spacing");
+                if (sp.size() == 2) dx = sp[0], dy = sp[1];
+            } else {
+                dx = dy = w.getDouble("spacing");
+            }
+            if (!(dx > 0 && dy > 0)) w.fail("spacing", "a positive grid spacing (dx, or [dx, dy])");
+            for (auto& row : z)
+                for (double& h : row)
+                    h += o.z();
+            const Motion m = readMotion(w, o, Vec3::UnitZ(), 0.0, sim, meanRadius);
+            addMeshWall(w, sim, caseDir, name, mat, terrainTriangles(z, o.x(), o.y(), dx, dy), m,
+                        true);
         } else if (type == "screenDeck") {
             ScreenDeckSpec s;
             s.origin = w.getVec3("origin", Vec3::Zero());
