@@ -16,7 +16,7 @@ double WallForcesFunction::wallPower(const Simulation& sim, std::size_t w) {
     const Wall& wall = *sim.walls[w];
     const Motion& m = wall.motion();
     return -(sim.wallForces()[w].dot(m.displacementRateAt(wall.time())) +
-             sim.wallTorques()[w].dot(m.angularVelocity()));
+             sim.wallTorques()[w].dot(wall.angularVelocity()));
 }
 
 void WallForcesFunction::start(const Simulation& sim, const std::filesystem::path& caseDir) {
@@ -59,8 +59,9 @@ void WallForcesFunction::execute(const Simulation& sim) {
         const Motion& m = wall.motion();
         const double meanPower = span > 0.0 ? (work_[k] - workAtLine_[k]) / span : 0.0;
         out_[k] << sim.time() << " " << F.x() << " " << F.y() << " " << F.z() << " " << T.x() << " "
-                << T.y() << " " << T.z() << " " << T.dot(m.axis) << " " << m.omega << " "
-                << wallPower(sim, w) << " " << meanPower << " " << work_[k] << "\n";
+                << T.y() << " " << T.z() << " " << T.dot(m.axis) << " "
+                << m.angularSpeedAt(wall.time()) << " " << wallPower(sim, w) << " " << meanPower
+                << " " << work_[k] << "\n";
         out_[k].flush();
         workAtLine_[k] = work_[k];
     }

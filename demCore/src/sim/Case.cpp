@@ -13,7 +13,9 @@
 #include "walls/MeshWall.hpp"
 #include "walls/StlFile.hpp"
 
+#include <fstream>
 #include <iostream>
+#include <memory>
 
 #include <algorithm>
 #include <cmath>
@@ -69,17 +71,55 @@ Vec3 getScalarOrVec3(const Dict& d, const std::string& key, const Vec3& fallback
     return Vec3(v, v, v);
 }
 
+/// A prescribed motion table: rows "t dx dy dz [angle in degrees]", '#' comments, times
+/// increasing, at least two rows, all rows alike.
+std::shared_ptr<const MotionTable> readMotionTable(const fs::path& file) {
+    std::ifstream in(file);
+    if (!in) throw CaseError(file.string() + ": cannot open the motion table");
+    auto t = std::make_shared<MotionTable>();
+    std::string line;
+    int lineNo = 0;
+    std::size_t columns = 0;
+    while (std::getline(in, line)) {
+        ++lineNo;
+        if (const auto h = line.find('#'); h != std::string::npos) line.erase(h);
+        std::istringstream ls(line);
+        std::vector<double> row;
+        double v;
+        while (ls >> v)
+            row.push_back(v);
+        const auto where = file.string() + ":" + std::to_string(lineNo) + ": ";
+        if (!ls.eof()) throw CaseError(where + "expected numbers: t dx dy dz [angle in degrees]");
+        if (row.empty()) continue;
+        if (row.size() != 4 && row.size() != 5)
+            throw CaseError(where + "expected 4 or 5 columns (t dx dy dz [angle]), got " +
+                            std::to_string(row.size()));
+        if (columns && row.size() != columns)
+            throw CaseError(where + "every row needs the same columns as the first");
+        columns = row.size();
+        if (!t->time.empty() && !(row[0] > t->time.back()))
+            throw CaseError(where + "times must increase");
+        t->time.push_back(row[0]);
+        t->d.emplace_back(row[1], row[2], row[3]);
+        if (columns == 5) t->angle.push_back(row[4] * kPi / 180.0);
+    }
+    if (t->time.size() < 2) throw CaseError(file.string() + ": a motion table needs two rows");
+    return t;
+}
+
 /// The wall's motion. defRadius > 0: a drum (cylinder or mill) of that radius, which turns
 /// about its own axis (defOrigin, defAxis) and has a critical speed; ownAxisOnly: a cylinder wall,
 /// which may only turn about its own axis (its shape stays put that way).
 Motion readMotion(const Dict& w, const Vec3& defOrigin, const Vec3& defAxis, double defRadius,
-                  const Simulation& sim, double meanRadius, bool ownAxisOnly = false) {
+                  const Simulation& sim, double meanRadius, bool ownAxisOnly = false,
+                  const fs::path& caseDir = {}) {
     Motion m;
     if (!w.has("motion")) return m;
     const Dict d = w.sub("motion");
     const std::string type =
-        ownAxisOnly ? d.getChoice("type", {"static", "rotation"})
-                    : d.getChoice("type", {"static", "rotation", "vibration", "translation"});
+        ownAxisOnly
+            ? d.getChoice("type", {"static", "rotation"})
+            : d.getChoice("type", {"static", "rotation", "vibration", "translation", "table"});
     m.origin = defOrigin;
     if (type == "rotation") {
         m.kind = Motion::Kind::Rotation;
@@ -124,6 +164,19 @@ Motion readMotion(const Dict& w, const Vec3& defOrigin, const Vec3& defAxis, dou
     } else if (type == "translation") {
         m.kind = Motion::Kind::Translation;
         m.velocity = d.getVec3("velocity");
+    } else if (type == "table") {
+        m.kind = Motion::Kind::Table;
+        fs::path f = d.getString("file");
+        if (f.is_relative()) f = caseDir / f;
+        try {
+            m.table = readMotionTable(f);
+        } catch (const CaseError& e) {
+            d.fail("file", std::string("a motion table: ") + e.what());
+        }
+        m.origin = d.getVec3("origin", defOrigin);
+        const Vec3 axis = d.getVec3("axis", defAxis);
+        if (!(axis.norm() > 0)) d.fail("axis", "a non-zero direction");
+        m.axis = axis.normalized();
     }
     if (type == "vibration" || type == "translation") m.start = d.getNonNegative("start", 0.0);
     d.rejectUnknown();
@@ -215,7 +268,7 @@ void readWalls(const Dict& root, Simulation& sim, double meanRadius, const fs::p
             const Vec3 pt = w.getVec3("point");
             const Vec3 n = w.getVec3("normal");
             if (!(n.norm() > 0)) w.fail("normal", "a non-zero direction");
-            const Motion m = readMotion(w, pt, Vec3::UnitZ(), 0.0, sim, meanRadius);
+            const Motion m = readMotion(w, pt, Vec3::UnitZ(), 0.0, sim, meanRadius, false, caseDir);
             sim.walls.push_back(std::make_unique<PlaneWall>(name, mat, m, pt, n));
         } else if (type == "box") {
             const Vec3 lo = w.getVec3("min"), hi = w.getVec3("max");
@@ -241,7 +294,8 @@ void readWalls(const Dict& root, Simulation& sim, double meanRadius, const fs::p
                 w.fail("file", std::string("an STL file (ASCII or binary): ") + e.what());
             }
             applyTransform(w, tris);
-            const Motion m = readMotion(w, Vec3::Zero(), Vec3::UnitZ(), 0.0, sim, meanRadius);
+            const Motion m =
+                readMotion(w, Vec3::Zero(), Vec3::UnitZ(), 0.0, sim, meanRadius, false, caseDir);
             addMeshWall(w, sim, caseDir, name, mat, std::move(tris), m);
         } else if (type == "chute") {
             ChuteSpec ch;
@@ -251,7 +305,8 @@ void readWalls(const Dict& root, Simulation& sim, double meanRadius, const fs::p
             ch.angle = w.getInRange("angle", -88.0, 88.0);
             ch.sideHeight = w.getNonNegative("sideHeight", 0.0);
             ch.cell = w.getNonNegative("cell", 0.0);
-            const Motion m = readMotion(w, ch.origin, Vec3::UnitZ(), 0.0, sim, meanRadius);
+            const Motion m =
+                readMotion(w, ch.origin, Vec3::UnitZ(), 0.0, sim, meanRadius, false, caseDir);
             addMeshWall(w, sim, caseDir, name, mat, chuteTriangles(ch), m, true);
         } else if (type == "terrain") {
             fs::path f = w.getString("file");
@@ -275,7 +330,7 @@ void readWalls(const Dict& root, Simulation& sim, double meanRadius, const fs::p
             for (auto& row : z)
                 for (double& h : row)
                     h += o.z();
-            const Motion m = readMotion(w, o, Vec3::UnitZ(), 0.0, sim, meanRadius);
+            const Motion m = readMotion(w, o, Vec3::UnitZ(), 0.0, sim, meanRadius, false, caseDir);
             addMeshWall(w, sim, caseDir, name, mat, terrainTriangles(z, o.x(), o.y(), dx, dy), m,
                         true);
         } else if (type == "screenDeck") {
@@ -298,7 +353,8 @@ void readWalls(const Dict& root, Simulation& sim, double meanRadius, const fs::p
             s.openArea = ap.getInRange("openArea", 0.01, 0.9);
             ap.rejectUnknown();
             s.thickness = w.getNonNegative("thickness", 0.0);
-            const Motion m = readMotion(w, s.origin, Vec3::UnitZ(), 0.0, sim, meanRadius);
+            const Motion m =
+                readMotion(w, s.origin, Vec3::UnitZ(), 0.0, sim, meanRadius, false, caseDir);
             addMeshWall(w, sim, caseDir, name, mat, screenDeckTriangles(s), m, true);
         } else if (type == "hopper") {
             HopperSpec h;
@@ -316,12 +372,13 @@ void readWalls(const Dict& root, Simulation& sim, double meanRadius, const fs::p
             h.binHeight = w.getNonNegative("binHeight", 0.0);
             h.segments = static_cast<int>(w.getInt("segments", 64));
             if (h.segments < 12) w.fail("segments", "at least 12 facets around the hopper");
-            const Motion m = readMotion(w, h.outlet, Vec3::UnitZ(), 0.0, sim, meanRadius);
+            const Motion m =
+                readMotion(w, h.outlet, Vec3::UnitZ(), 0.0, sim, meanRadius, false, caseDir);
             addMeshWall(w, sim, caseDir, name, mat, hopperTriangles(h), m, true);
         } else { // mill
             const MillSpec spec = readMill(w);
-            const Motion m =
-                readMotion(w, spec.centre, spec.axis, 0.5 * spec.diameter, sim, meanRadius);
+            const Motion m = readMotion(w, spec.centre, spec.axis, 0.5 * spec.diameter, sim,
+                                        meanRadius, false, caseDir);
             addMeshWall(w, sim, caseDir, name, mat, millTriangles(spec), m);
         }
         w.rejectUnknown();

@@ -390,7 +390,7 @@ void Simulation::wallContacts() {
                     const Vec3& point = t.point;
                     const Vec3 armI = point - p.x[i];
                     g.vRel = p.v[i] + p.omega[i].cross(armI) - wall.surfaceVelocity(point);
-                    g.omegaRel = p.omega[i] - wall.motion().angularVelocity();
+                    g.omegaRel = p.omega[i] - wall.angularVelocity();
                     g.effRadius = t.effRadius;
                     g.effMass = p.mass[i];
 
@@ -431,7 +431,7 @@ void Simulation::bookRecords(const std::vector<ContactRecord>& records, EnergyTa
         } else {
             const Wall& wall = *walls[-1 - r.j];
             const Vec3 vw = wall.surfaceVelocity(p.x[r.i] + r.armI);
-            const Vec3 ww = wall.motion().angularVelocity();
+            const Vec3 ww = wall.angularVelocity();
             vRel -= vw;
             wRel -= ww;
             t.wallWork += dt * (r.force.dot(vw) + r.rollingTorque.dot(ww));

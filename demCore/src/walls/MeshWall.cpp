@@ -13,7 +13,8 @@ MeshWall::MeshWall(std::string name, int material, Motion m, TriangleMesh mesh)
 }
 
 double MeshWall::surfaceSpeedBound() const {
-    return motion_.displacementRateAt(time_).norm() + std::abs(motion_.omega) * reach_;
+    return motion_.displacementRateAt(time_).norm() +
+           std::abs(motion_.angularSpeedAt(time_)) * reach_;
 }
 
 void MeshWall::moved(double t) {

@@ -75,6 +75,8 @@ class Wall {
 
     /// Velocity of the wall surface at world point x (at the wall's time).
     Vec3 surfaceVelocity(const Vec3& x) const { return motion_.velocityAt(x, time_); }
+    /// The wall's angular velocity now.
+    Vec3 angularVelocity() const { return motion_.angularVelocityAt(time_); }
     /// The point torques on the wall are taken about (its motion's centre, now).
     Vec3 torqueCentre() const { return motion_.centreAt(time_); }
 
