@@ -2,6 +2,7 @@
 
 #include "core/Error.hpp"
 #include "io/Dict.hpp"
+#include "io/NumberRows.hpp"
 
 #include <algorithm>
 #include <array>
@@ -402,27 +403,14 @@ std::size_t fillRegion(ParticleStore& p, const FillRequest& req, std::mt19937_64
 
 std::size_t readParticleFile(ParticleStore& p, const std::string& file, int material,
                              double density) {
-    std::ifstream in(file);
-    if (!in) throw CaseError(file + ": cannot open the particle file");
-    std::string line;
-    std::size_t lineNo = 0, added = 0;
-    while (std::getline(in, line)) {
-        ++lineNo;
-        const auto hash = line.find('#');
-        if (hash != std::string::npos) line.erase(hash);
-        std::istringstream s(line);
-        std::vector<double> v;
-        double x;
-        while (s >> x)
-            v.push_back(x);
-        if (!s.eof()) throw CaseError(file + ":" + std::to_string(lineNo) + ": expected numbers");
-        if (v.empty()) continue;
+    std::size_t added = 0;
+    for (const NumberRow& row : readNumberRows(file, "particle file", "numbers")) {
+        const std::vector<double>& v = row.values;
         if (v.size() != 4 && v.size() != 7)
-            throw CaseError(file + ":" + std::to_string(lineNo) +
-                            ": expected 4 columns (x y z diameter) or 7 (… vx vy vz), got " +
+            throw CaseError(rowWhere(file, row) +
+                            "expected 4 columns (x y z diameter) or 7 (… vx vy vz), got " +
                             std::to_string(v.size()));
-        if (!(v[3] > 0))
-            throw CaseError(file + ":" + std::to_string(lineNo) + ": diameter must be positive");
+        if (!(v[3] > 0)) throw CaseError(rowWhere(file, row) + "diameter must be positive");
         const Vec3 vel = v.size() == 7 ? Vec3(v[4], v[5], v[6]) : Vec3::Zero();
         p.addSphere(p.nextId(), material, 0.5 * v[3], density, Vec3(v[0], v[1], v[2]), vel);
         ++added;

@@ -1,10 +1,9 @@
 #include "geometry/ChuteGeometry.hpp"
 
 #include "core/Error.hpp"
+#include "io/NumberRows.hpp"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 namespace dem {
 
@@ -68,31 +67,12 @@ std::vector<Triangle> terrainTriangles(const std::vector<std::vector<double>>& z
 }
 
 std::vector<std::vector<double>> readHeightGrid(const std::filesystem::path& file) {
-    std::ifstream in(file);
-    if (!in) throw CaseError(file.string() + ": cannot open the height grid");
     std::vector<std::vector<double>> z;
-    std::string line;
-    int lineNo = 0;
-    while (std::getline(in, line)) {
-        ++lineNo;
-        if (const auto h = line.find('#'); h != std::string::npos) line.erase(h);
-        std::istringstream ls(line);
-        std::vector<double> row;
-        std::string tok;
-        while (ls >> tok) {
-            char* end = nullptr;
-            const double v = std::strtod(tok.c_str(), &end);
-            if (end == tok.c_str() || *end != '\0' || !std::isfinite(v))
-                throw CaseError(file.string() + ":" + std::to_string(lineNo) +
-                                ": expected a height (a number), got '" + tok + "'");
-            row.push_back(v);
-        }
-        if (row.empty()) continue;
-        if (!z.empty() && row.size() != z.front().size())
-            throw CaseError(file.string() + ":" + std::to_string(lineNo) + ": " +
-                            std::to_string(row.size()) + " heights, the first row has " +
-                            std::to_string(z.front().size()));
-        z.push_back(std::move(row));
+    for (NumberRow& row : readNumberRows(file, "height grid", "a height (a number)")) {
+        if (!z.empty() && row.values.size() != z.front().size())
+            throw CaseError(rowWhere(file, row) + std::to_string(row.values.size()) +
+                            " heights, the first row has " + std::to_string(z.front().size()));
+        z.push_back(std::move(row.values));
     }
     if (z.size() < 2 || z.front().size() < 2)
         throw CaseError(file.string() + ": a height grid needs at least 2 rows of 2 heights");

@@ -10,10 +10,10 @@
 #include "geometry/MillGeometry.hpp"
 #include "geometry/ScreenDeckGeometry.hpp"
 #include "io/Dict.hpp"
+#include "io/NumberRows.hpp"
 #include "walls/MeshWall.hpp"
 #include "walls/StlFile.hpp"
 
-#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -74,34 +74,23 @@ Vec3 getScalarOrVec3(const Dict& d, const std::string& key, const Vec3& fallback
 /// A prescribed motion table: rows "t dx dy dz [angle in degrees]", '#' comments, times
 /// increasing, at least two rows, all rows alike.
 std::shared_ptr<const MotionTable> readMotionTable(const fs::path& file) {
-    std::ifstream in(file);
-    if (!in) throw CaseError(file.string() + ": cannot open the motion table");
     auto t = std::make_shared<MotionTable>();
-    std::string line;
-    int lineNo = 0;
     std::size_t columns = 0;
-    while (std::getline(in, line)) {
-        ++lineNo;
-        if (const auto h = line.find('#'); h != std::string::npos) line.erase(h);
-        std::istringstream ls(line);
-        std::vector<double> row;
-        double v;
-        while (ls >> v)
-            row.push_back(v);
-        const auto where = file.string() + ":" + std::to_string(lineNo) + ": ";
-        if (!ls.eof()) throw CaseError(where + "expected numbers: t dx dy dz [angle in degrees]");
-        if (row.empty()) continue;
-        if (row.size() != 4 && row.size() != 5)
+    for (const NumberRow& row :
+         readNumberRows(file, "motion table", "numbers: t dx dy dz [angle in degrees]")) {
+        const std::vector<double>& v = row.values;
+        const std::string where = rowWhere(file, row);
+        if (v.size() != 4 && v.size() != 5)
             throw CaseError(where + "expected 4 or 5 columns (t dx dy dz [angle]), got " +
-                            std::to_string(row.size()));
-        if (columns && row.size() != columns)
+                            std::to_string(v.size()));
+        if (columns && v.size() != columns)
             throw CaseError(where + "every row needs the same columns as the first");
-        columns = row.size();
-        if (!t->time.empty() && !(row[0] > t->time.back()))
+        columns = v.size();
+        if (!t->time.empty() && !(v[0] > t->time.back()))
             throw CaseError(where + "times must increase");
-        t->time.push_back(row[0]);
-        t->d.emplace_back(row[1], row[2], row[3]);
-        if (columns == 5) t->angle.push_back(row[4] * kPi / 180.0);
+        t->time.push_back(v[0]);
+        t->d.emplace_back(v[1], v[2], v[3]);
+        if (columns == 5) t->angle.push_back(v[4] * kPi / 180.0);
     }
     if (t->time.size() < 2) throw CaseError(file.string() + ": a motion table needs two rows");
     return t;
