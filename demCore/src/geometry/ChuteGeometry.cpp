@@ -7,15 +7,6 @@
 
 namespace dem {
 
-namespace {
-
-void quad(std::vector<Triangle>& out, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-    out.push_back({a, b, c});
-    out.push_back({a, c, d});
-}
-
-} // namespace
-
 std::vector<Triangle> chuteTriangles(const ChuteSpec& c) {
     if (!(c.length > 0) || !(c.width > 0) || c.sideHeight < 0 || !(std::abs(c.angle) < 89))
         throw CaseError("chute: length and width must be positive, sideHeight >= 0, |angle| < 89");
@@ -33,15 +24,16 @@ std::vector<Triangle> chuteTriangles(const ChuteSpec& c) {
     std::vector<Triangle> out;
     for (int i = 0; i < nu; ++i)
         for (int j = 0; j < nv; ++j) // along x across = the floor's upward normal
-            quad(out, floorAt(i, j), floorAt(i + 1, j), floorAt(i + 1, j + 1), floorAt(i, j + 1));
+            addQuad(out, floorAt(i, j), floorAt(i + 1, j), floorAt(i + 1, j + 1),
+                    floorAt(i, j + 1));
     for (int k = 0; k < nh; ++k) {
         const double h0 = c.sideHeight * k / nh, h1 = c.sideHeight * (k + 1) / nh;
         for (int i = 0; i < nu; ++i) {
             // side at -width/2 faces +y, at +width/2 faces -y
-            quad(out, floorAt(i, 0) + h0 * up, floorAt(i, 0) + h1 * up, floorAt(i + 1, 0) + h1 * up,
-                 floorAt(i + 1, 0) + h0 * up);
-            quad(out, floorAt(i, nv) + h0 * up, floorAt(i + 1, nv) + h0 * up,
-                 floorAt(i + 1, nv) + h1 * up, floorAt(i, nv) + h1 * up);
+            addQuad(out, floorAt(i, 0) + h0 * up, floorAt(i, 0) + h1 * up,
+                    floorAt(i + 1, 0) + h1 * up, floorAt(i + 1, 0) + h0 * up);
+            addQuad(out, floorAt(i, nv) + h0 * up, floorAt(i + 1, nv) + h0 * up,
+                    floorAt(i + 1, nv) + h1 * up, floorAt(i, nv) + h1 * up);
         }
     }
     return out;

@@ -17,12 +17,6 @@ double lerp(double a, double b, double f) {
     return f == 1.0 ? b : a + (b - a) * f;
 }
 
-/// Quad a-b-c-d (in order around it) as two triangles with the normal of (b - a) x (c - a).
-void quad(std::vector<Triangle>& out, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-    out.push_back({a, b, c});
-    out.push_back({a, c, d});
-}
-
 } // namespace
 
 std::vector<Triangle> hopperTriangles(const HopperSpec& h) {
@@ -55,7 +49,7 @@ std::vector<Triangle> hopperTriangles(const HopperSpec& h) {
         };
         for (std::size_t r = 0; r + 1 < rings.size(); ++r)
             for (int k = 0; k < n; ++k) // counter-clockwise seen from above: normals inward
-                quad(out, at(r, k), at(r + 1, k), at(r + 1, k + 1), at(r, k + 1));
+                addQuad(out, at(r, k), at(r + 1, k), at(r + 1, k + 1), at(r, k + 1));
     } else {
         const double L = 0.5 * h.length;
         // the inclined walls at x = -/+ (r0 .. r1), divided along y and up the slope
@@ -71,9 +65,9 @@ std::vector<Triangle> hopperTriangles(const HopperSpec& h) {
                     const Vec3 a = o + Vec3(xa, y0, za), b = o + Vec3(xa, y1, za),
                                c = o + Vec3(xb, y1, zb), d = o + Vec3(xb, y0, zb);
                     if (side < 0)
-                        quad(out, a, b, c, d);
+                        addQuad(out, a, b, c, d);
                     else
-                        quad(out, a, d, c, b);
+                        addQuad(out, a, d, c, b);
                 }
         };
         wall(-1, 0, z1, r0, r1, nz);
@@ -96,9 +90,9 @@ std::vector<Triangle> hopperTriangles(const HopperSpec& h) {
                     const Vec3 a = o + Vec3(-xa, y, za), b = o + Vec3(xa, y, za),
                                c = o + Vec3(xb, y, zb), d = o + Vec3(-xb, y, zb);
                     if (y > 0) // facing the material, which lies between the end walls
-                        quad(out, a, b, c, d);
+                        addQuad(out, a, b, c, d);
                     else
-                        quad(out, a, d, c, b);
+                        addQuad(out, a, d, c, b);
                 }
             };
             strip(0, z1, r0, r1, nz);

@@ -32,6 +32,12 @@ double lifterBaseWidth(const MillSpec& m) {
     return 2.0 * half;
 }
 
+bool liftersFit(const MillSpec& m) {
+    if (m.lifters.count <= 0) return true;
+    const double beta = std::asin(std::min(lifterBaseWidth(m) / m.diameter, 1.0)); // half a foot
+    return 2.0 * beta * m.lifters.count < 2.0 * kPi;
+}
+
 std::vector<Eigen::Vector2d> millProfile(const MillSpec& m) {
     const double R = 0.5 * m.diameter;
     const LifterSpec& L = m.lifters;
@@ -45,7 +51,7 @@ std::vector<Eigen::Vector2d> millProfile(const MillSpec& m) {
     const double half = 0.5 * lifterBaseWidth(m);
     const double beta = std::asin(half / R); // half the angle a lifter's foot covers
     const double pitch = 2.0 * kPi / L.count;
-    if (2.0 * beta >= pitch)
+    if (!liftersFit(m))
         throw CaseError("mill: " + std::to_string(L.count) + " lifters of base width " +
                         std::to_string(2 * half) + " m do not fit around the shell");
     // arc facets between lifters: about as fine as `segments` around the whole shell

@@ -37,4 +37,7 @@ std::vector<Triangle> millTriangles(const MillSpec& m);
 /// Base width of a lifter on the shell (from its top width, height and face angle).
 double lifterBaseWidth(const MillSpec& m);
 
+/// Whether the lifters' bases fit around the shell without overlapping.
+bool liftersFit(const MillSpec& m);
+
 } // namespace dem

@@ -33,10 +33,6 @@ std::vector<Triangle> screenDeckTriangles(const ScreenDeckSpec& s) {
     const DeckLayout L = deckLayout(s);
     const double a = s.aperture, b = s.slotted ? s.slotLength : s.aperture, w = L.bar;
     std::vector<Triangle> out;
-    auto quad = [&](const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& p3) {
-        out.push_back({p0, p1, p2});
-        out.push_back({p0, p2, p3});
-    };
     // grid lines within one cell: bar, aperture, bar (half bars at the cell's edges)
     auto lines = [](int cells, double pitch, double hole, double bar) {
         std::vector<double> v;
@@ -68,32 +64,33 @@ std::vector<Triangle> screenDeckTriangles(const ScreenDeckSpec& s) {
             for (std::size_t j = 0; j + 1 < vs.size(); ++j) {
                 if (isHole(i, j)) {
                     if (s.thickness > 0) { // the aperture's four walls, facing into it
-                        quad(top(i, j), bottom(i, j), bottom(i, j + 1), top(i, j + 1));
-                        quad(top(i + 1, j + 1), bottom(i + 1, j + 1), bottom(i + 1, j),
-                             top(i + 1, j));
-                        quad(top(i, j + 1), bottom(i, j + 1), bottom(i + 1, j + 1),
-                             top(i + 1, j + 1));
-                        quad(top(i + 1, j), bottom(i + 1, j), bottom(i, j), top(i, j));
+                        addQuad(out, top(i, j), bottom(i, j), bottom(i, j + 1), top(i, j + 1));
+                        addQuad(out, top(i + 1, j + 1), bottom(i + 1, j + 1), bottom(i + 1, j),
+                                top(i + 1, j));
+                        addQuad(out, top(i, j + 1), bottom(i, j + 1), bottom(i + 1, j + 1),
+                                top(i + 1, j + 1));
+                        addQuad(out, top(i + 1, j), bottom(i + 1, j), bottom(i, j), top(i, j));
                     }
                     continue;
                 }
                 // (along x across) = up: this order faces up
-                quad(top(i, j), top(i + 1, j), top(i + 1, j + 1), top(i, j + 1));
+                addQuad(out, top(i, j), top(i + 1, j), top(i + 1, j + 1), top(i, j + 1));
                 if (s.thickness > 0)
-                    quad(bottom(i, j), bottom(i, j + 1), bottom(i + 1, j + 1), bottom(i + 1, j));
+                    addQuad(out, bottom(i, j), bottom(i, j + 1), bottom(i + 1, j + 1),
+                            bottom(i + 1, j));
             }
         if (s.thickness > 0) {
             const std::size_t ni = us.size() - 1, nj = vs.size() - 1;
             for (std::size_t i = 0; i < ni; ++i) { // the long sides
-                quad(top(i, 0), bottom(i, 0), bottom(i + 1, 0), top(i + 1, 0));
-                quad(top(i + 1, nj), bottom(i + 1, nj), bottom(i, nj), top(i, nj));
+                addQuad(out, top(i, 0), bottom(i, 0), bottom(i + 1, 0), top(i + 1, 0));
+                addQuad(out, top(i + 1, nj), bottom(i + 1, nj), bottom(i, nj), top(i, nj));
             }
             if (pi == 0) // the feed edge
                 for (std::size_t j = 0; j < nj; ++j)
-                    quad(top(0, j + 1), bottom(0, j + 1), bottom(0, j), top(0, j));
+                    addQuad(out, top(0, j + 1), bottom(0, j + 1), bottom(0, j), top(0, j));
             if (pi + 1 == s.panels.size()) // the discharge edge
                 for (std::size_t j = 0; j < nj; ++j)
-                    quad(top(ni, j), bottom(ni, j), bottom(ni, j + 1), top(ni, j + 1));
+                    addQuad(out, top(ni, j), bottom(ni, j), bottom(ni, j + 1), top(ni, j + 1));
         }
         // the next panel's feed edge, computed as top() computes its vertices there, so that the
         // panels share them exactly (weld: one edge at the joint, not two)

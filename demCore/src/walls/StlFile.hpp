@@ -15,6 +15,14 @@ namespace dem {
 
 using Triangle = std::array<Vec3, 3>;
 
+/// The quad a-b-c-d (in order around it) as the triangles (a, b, c) and (a, c, d), both facing
+/// the side (b - a) x (c - a) points to.
+inline void addQuad(std::vector<Triangle>& out, const Vec3& a, const Vec3& b, const Vec3& c,
+                    const Vec3& d) {
+    out.push_back({a, b, c});
+    out.push_back({a, c, d});
+}
+
 /// Reads an STL file; throws CaseError naming the file (and the line, for ASCII) when it is not
 /// one.
 std::vector<Triangle> readStl(const std::filesystem::path& file);
