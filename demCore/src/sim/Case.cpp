@@ -63,6 +63,22 @@ int materialRef(const Dict& d, const std::string& key, const Simulation& sim) {
     return k;
 }
 
+/// The file named under `key`, relative to the case directory unless absolute.
+fs::path casePath(const Dict& d, const std::string& key, const fs::path& caseDir) {
+    const fs::path f = d.getString(key);
+    return f.is_relative() ? caseDir / f : f;
+}
+
+/// A direction under `key` (any length but zero; the caller normalises it where it must).
+Vec3 getDirection(const Dict& d, const std::string& key) {
+    const Vec3 v = d.getVec3(key);
+    if (!(v.norm() > 0)) d.fail(key, "a non-zero direction");
+    return v;
+}
+Vec3 getDirection(const Dict& d, const std::string& key, const Vec3& fallback) {
+    return d.has(key) ? getDirection(d, key) : fallback;
+}
+
 /// A number, or three numbers (one per axis).
 Vec3 getScalarOrVec3(const Dict& d, const std::string& key, const Vec3& fallback) {
     if (!d.has(key)) return fallback;
@@ -116,9 +132,7 @@ Motion readMotion(const Dict& w, const Vec3& defOrigin, const Vec3& defAxis, dou
             d.fail(d.has("origin") ? "origin" : "axis",
                    "no 'origin' or 'axis' for a cylinder wall: it rotates about its own axis");
         m.origin = d.getVec3("origin", defOrigin);
-        const Vec3 axis = d.getVec3("axis", defAxis);
-        if (!(axis.norm() > 0)) d.fail("axis", "a non-zero direction");
-        m.axis = axis.normalized();
+        m.axis = getDirection(d, "axis", defAxis).normalized();
         d.requireOneOf({"rpm", "criticalSpeedFraction"},
                        "give exactly one of 'rpm' or 'criticalSpeedFraction'");
         if (d.has("rpm")) {
@@ -137,8 +151,7 @@ Motion readMotion(const Dict& w, const Vec3& defOrigin, const Vec3& defAxis, dou
         m.frequency = d.getPositive("frequency");
         // amplitude: three numbers (per axis), or one along 'direction'
         if (d.has("direction")) {
-            const Vec3 dir = d.getVec3("direction");
-            if (!(dir.norm() > 0)) d.fail("direction", "a non-zero direction");
+            const Vec3 dir = getDirection(d, "direction");
             if (d.isList("amplitude"))
                 d.fail("amplitude", "one number (the amplitude along 'direction')");
             m.amplitude = d.getPositive("amplitude") * dir.normalized();
@@ -155,17 +168,14 @@ Motion readMotion(const Dict& w, const Vec3& defOrigin, const Vec3& defAxis, dou
         m.velocity = d.getVec3("velocity");
     } else if (type == "table") {
         m.kind = Motion::Kind::Table;
-        fs::path f = d.getString("file");
-        if (f.is_relative()) f = caseDir / f;
+        const fs::path f = casePath(d, "file", caseDir);
         try {
             m.table = readMotionTable(f);
         } catch (const CaseError& e) {
             d.fail("file", std::string("a motion table: ") + e.what());
         }
         m.origin = d.getVec3("origin", defOrigin);
-        const Vec3 axis = d.getVec3("axis", defAxis);
-        if (!(axis.norm() > 0)) d.fail("axis", "a non-zero direction");
-        m.axis = axis.normalized();
+        m.axis = getDirection(d, "axis", defAxis).normalized();
     }
     if (type == "vibration" || type == "translation") m.start = d.getNonNegative("start", 0.0);
     d.rejectUnknown();
@@ -182,8 +192,7 @@ void applyTransform(const Dict& w, std::vector<Triangle>& tris) {
     Mat3 R = Mat3::Identity();
     if (t.has("rotate")) {
         const Dict r = t.sub("rotate");
-        const Vec3 axis = r.getVec3("axis");
-        if (!(axis.norm() > 0)) r.fail("axis", "a non-zero direction");
+        const Vec3 axis = getDirection(r, "axis");
         R = Eigen::AngleAxisd(r.getDouble("angle") * kPi / 180.0, axis.normalized())
                 .toRotationMatrix();
         r.rejectUnknown();
@@ -200,9 +209,7 @@ MillSpec readMill(const Dict& w) {
     m.diameter = w.getPositive("diameter");
     m.length = w.getPositive("length");
     m.centre = w.getVec3("centre", Vec3::Zero());
-    const Vec3 axis = w.getVec3("axis", Vec3::UnitX());
-    if (!(axis.norm() > 0)) w.fail("axis", "a non-zero direction");
-    m.axis = axis.normalized();
+    m.axis = getDirection(w, "axis", Vec3::UnitX()).normalized();
     m.endWalls = w.getBool("endWalls", true);
     m.segments = static_cast<int>(w.getInt("segments", 96));
     if (m.segments < 12) w.fail("segments", "at least 12 facets around the shell");
@@ -216,10 +223,7 @@ MillSpec readMill(const Dict& w) {
         m.lifters.topWidth = l.getNonNegative("topWidth", 0.0);
         m.lifters.faceAngle = l.getInRange("faceAngle", -79.0, 79.0, 0.0);
         l.rejectUnknown();
-        if (m.lifters.count > 0 &&
-            2.0 * std::asin(std::min(1.0, 0.5 * lifterBaseWidth(m) / (0.5 * m.diameter))) *
-                    m.lifters.count >=
-                2.0 * kPi)
+        if (!liftersFit(m))
             l.fail("count", "lifters that fit around the shell (their bases overlap)");
     }
     return m;
@@ -236,8 +240,7 @@ void addMeshWall(const Dict& w, Simulation& sim, const fs::path& caseDir, const 
     for (const std::string& line : report.warnings("wall '" + name + "'"))
         std::cerr << "Warning: " << line << "\n";
     if (w.has("writeStl")) {
-        fs::path f = w.getString("writeStl");
-        if (f.is_relative()) f = caseDir / f;
+        const fs::path f = casePath(w, "writeStl", caseDir);
         if (!f.parent_path().empty()) fs::create_directories(f.parent_path());
         writeStl(f, tris, false, name);
     }
@@ -255,8 +258,7 @@ void readWalls(const Dict& root, Simulation& sim, double meanRadius, const fs::p
         const int mat = materialRef(w, "material", sim);
         if (type == "plane") {
             const Vec3 pt = w.getVec3("point");
-            const Vec3 n = w.getVec3("normal");
-            if (!(n.norm() > 0)) w.fail("normal", "a non-zero direction");
+            const Vec3 n = getDirection(w, "normal");
             const Motion m = readMotion(w, pt, Vec3::UnitZ(), 0.0, sim, meanRadius, false, caseDir);
             sim.walls.push_back(std::make_unique<PlaneWall>(name, mat, m, pt, n));
         } else if (type == "box") {
@@ -265,8 +267,7 @@ void readWalls(const Dict& root, Simulation& sim, double meanRadius, const fs::p
             sim.walls.push_back(std::make_unique<BoxWall>(name, mat, lo, hi));
         } else if (type == "cylinder") {
             const Vec3 base = w.getVec3("base");
-            const Vec3 axis = w.getVec3("axis");
-            if (!(axis.norm() > 0)) w.fail("axis", "a non-zero direction");
+            const Vec3 axis = getDirection(w, "axis");
             const double radius = w.getPositive("radius");
             const double length = w.getPositive("length");
             const bool capped = w.getBool("capped", true);
@@ -274,8 +275,7 @@ void readWalls(const Dict& root, Simulation& sim, double meanRadius, const fs::p
             sim.walls.push_back(
                 std::make_unique<CylinderWall>(name, mat, m, base, axis, radius, length, capped));
         } else if (type == "mesh") {
-            fs::path f = w.getString("file");
-            if (f.is_relative()) f = caseDir / f;
+            const fs::path f = casePath(w, "file", caseDir);
             std::vector<Triangle> tris;
             try {
                 tris = readStl(f);
@@ -298,8 +298,7 @@ void readWalls(const Dict& root, Simulation& sim, double meanRadius, const fs::p
                 readMotion(w, ch.origin, Vec3::UnitZ(), 0.0, sim, meanRadius, false, caseDir);
             addMeshWall(w, sim, caseDir, name, mat, chuteTriangles(ch), m, true);
         } else if (type == "terrain") {
-            fs::path f = w.getString("file");
-            if (f.is_relative()) f = caseDir / f;
+            const fs::path f = casePath(w, "file", caseDir);
             std::vector<std::vector<double>> z;
             try {
                 z = readHeightGrid(f);
@@ -442,8 +441,7 @@ void readParticles(const Dict& root, Simulation& sim, const fs::path& caseDir) {
             b.fail("material", "a material with a positive 'density' (particles need mass)");
         b.requireOneOf({"fill", "file"}, "give exactly one of 'fill' or 'file'");
         if (b.has("file")) {
-            fs::path f = b.getString("file");
-            if (f.is_relative()) f = caseDir / f;
+            const fs::path f = casePath(b, "file", caseDir);
             if (!fs::is_regular_file(f))
                 b.fail("file", "a particle file (" + f.string() + " does not exist)");
             readParticleFile(sim.particles, f.string(), mat, rho);
