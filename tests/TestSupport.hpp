@@ -69,6 +69,57 @@ inline void fillBoxedGas(dem::Simulation& s, double L,
             w = spinScale * Vec3(nd(rng), nd(rng), nd(rng));
 }
 
+/// The square [x0, x1] x [y0, y1] at z = 0 cut into nx x ny cells of two triangles each, the
+/// diagonals alternating so that edges run in three directions; then turned by `tilt` about y.
+inline std::vector<dem::Triangle> tessellatedPlane(double x0, double x1, double y0, double y1,
+                                                   int nx, int ny, double tilt = 0.0) {
+    const dem::Mat3 R = Eigen::AngleAxisd(tilt, dem::Vec3::UnitY()).toRotationMatrix();
+    auto at = [&](int i, int j) {
+        return dem::Vec3(R * dem::Vec3(x0 + (x1 - x0) * i / nx, y0 + (y1 - y0) * j / ny, 0.0));
+    };
+    std::vector<dem::Triangle> out;
+    for (int i = 0; i < nx; ++i)
+        for (int j = 0; j < ny; ++j) {
+            const dem::Vec3 a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
+            if ((i + j) % 2 == 0) {
+                out.push_back({a, b, c});
+                out.push_back({a, c, d});
+            } else {
+                out.push_back({a, b, d});
+                out.push_back({b, c, d});
+            }
+        }
+    return out;
+}
+
+/// A sphere released at rest on a plane tilted by theta (gravity -z), on an analytic plane wall
+/// or on a tessellated mesh of cells `cell` wide. Returns the simulation ready to step.
+inline std::unique_ptr<dem::Simulation> incline(bool mesh, double theta, double mu, double cell) {
+    auto s = makeSim(2500.0);
+    s->gravity = dem::Vec3(0, 0, -9.81);
+    const double kn = 1e5, r = 0.005;
+    setLinearLaw(*s, kn, 0.5, mu);
+    const dem::Vec3 n(std::sin(theta), 0.0, std::cos(theta)); // the tilted plane's normal
+    if (mesh) {
+        const int nx = static_cast<int>(std::round(0.6 / cell)), ny = 6;
+        s->walls.push_back(std::make_unique<dem::MeshWall>(
+            "incline", 1, dem::Motion{},
+            dem::TriangleMesh(tessellatedPlane(-0.3, 0.3, -3 * cell, 3 * cell, nx, ny, theta))));
+    } else {
+        s->walls.push_back(
+            std::make_unique<dem::PlaneWall>("incline", 1, dem::Motion{}, dem::Vec3::Zero(), n));
+    }
+    s->particles.addSphere(0, 0, r, 2500.0, dem::Vec3::Zero());
+    // start at rest in normal equilibrium, a little off the cells' symmetry lines
+    const double m = s->particles.mass[0];
+    const double overlap = m * 9.81 * std::cos(theta) / kn;
+    const dem::Vec3 downSlope(std::cos(theta), 0.0, -std::sin(theta)); // along the plane, downhill
+    s->particles.x[0] = (r - overlap) * n - 0.2 * downSlope + dem::Vec3(0, 0.37 * cell, 0);
+    s->dt = s->minCollisionTime(1.0) / 50.0;
+    s->skin = 0.001;
+    return s;
+}
+
 /// Adds a generated mill (axis along y through the origin, D = 0.3 m) of the given length and
 /// lifters to s, turning at omega (rad/s) about +y; wall material 1.
 inline void addTurningMill(dem::Simulation& s, double length, const dem::LifterSpec& lifters,

@@ -24,29 +24,6 @@ using namespace dem;
 
 namespace {
 
-/// The square [x0, x1] x [y0, y1] at z = 0 cut into nx x ny cells of two triangles each, the
-/// diagonals alternating so that edges run in three directions; then turned by `tilt` about y.
-std::vector<Triangle> tessellatedPlane(double x0, double x1, double y0, double y1, int nx, int ny,
-                                       double tilt = 0.0) {
-    const Mat3 R = Eigen::AngleAxisd(tilt, Vec3::UnitY()).toRotationMatrix();
-    auto at = [&](int i, int j) {
-        return Vec3(R * Vec3(x0 + (x1 - x0) * i / nx, y0 + (y1 - y0) * j / ny, 0.0));
-    };
-    std::vector<Triangle> out;
-    for (int i = 0; i < nx; ++i)
-        for (int j = 0; j < ny; ++j) {
-            const Vec3 a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
-            if ((i + j) % 2 == 0) {
-                out.push_back({a, b, c});
-                out.push_back({a, c, d});
-            } else {
-                out.push_back({a, b, d});
-                out.push_back({b, c, d});
-            }
-        }
-    return out;
-}
-
 /// The outside of the unit cube [0, 1]^3 as 12 triangles, normals outwards.
 std::vector<Triangle> cube() {
     std::vector<Triangle> t;
@@ -69,7 +46,7 @@ std::vector<Triangle> cube() {
 
 TEST(Stl, AsciiAndBinaryRoundTrip) {
     const auto dir = demtest::freshDir("stl_round_trip");
-    std::vector<Triangle> tris = tessellatedPlane(-0.1, 0.3, 0.0, 0.2, 7, 5, 0.3);
+    std::vector<Triangle> tris = demtest::tessellatedPlane(-0.1, 0.3, 0.0, 0.2, 7, 5, 0.3);
     writeStl(dir / "a.stl", tris, true);
     writeStl(dir / "b.stl", tris, false);
     const auto a = readStl(dir / "a.stl"), b = readStl(dir / "b.stl");
@@ -130,7 +107,7 @@ TEST(TriangleMesh, CheckNamesOpenEdgesAndDegenerateTriangles) {
 TEST(TriangleMesh, OneContactPerTouchOfAFaceEdgeOrVertex) {
     // on a tessellated plane: exactly one nearest point wherever the centre is, even right over
     // an edge or a vertex where six triangles meet
-    const TriangleMesh plane(tessellatedPlane(0, 1, 0, 1, 10, 10));
+    const TriangleMesh plane(demtest::tessellatedPlane(0, 1, 0, 1, 10, 10));
     std::mt19937_64 rng(3);
     std::uniform_real_distribution<double> u(0.1, 0.9);
     MeshPoint out[4];
@@ -163,37 +140,6 @@ TEST(TriangleMesh, OneContactPerTouchOfAFaceEdgeOrVertex) {
         EXPECT_LT(out[k].feature, nT);
 }
 
-namespace {
-
-/// A sphere released at rest on a plane tilted by theta (gravity -z), on an analytic plane wall
-/// or on a tessellated mesh of cells `cell` wide. Returns the simulation ready to step.
-std::unique_ptr<Simulation> incline(bool mesh, double theta, double mu, double cell) {
-    auto s = demtest::makeSim(2500.0);
-    s->gravity = Vec3(0, 0, -9.81);
-    const double kn = 1e5, r = 0.005;
-    demtest::setLinearLaw(*s, kn, 0.5, mu);
-    const Vec3 n(std::sin(theta), 0.0, std::cos(theta)); // the tilted plane's normal
-    if (mesh) {
-        const int nx = static_cast<int>(std::round(0.6 / cell)), ny = 6;
-        s->walls.push_back(std::make_unique<MeshWall>(
-            "incline", 1, Motion{},
-            TriangleMesh(tessellatedPlane(-0.3, 0.3, -3 * cell, 3 * cell, nx, ny, theta))));
-    } else {
-        s->walls.push_back(std::make_unique<PlaneWall>("incline", 1, Motion{}, Vec3::Zero(), n));
-    }
-    s->particles.addSphere(0, 0, r, 2500.0, Vec3::Zero());
-    // start at rest in normal equilibrium, a little off the cells' symmetry lines
-    const double m = s->particles.mass[0];
-    const double overlap = m * 9.81 * std::cos(theta) / kn;
-    const Vec3 downSlope(std::cos(theta), 0.0, -std::sin(theta)); // along the plane, downhill
-    s->particles.x[0] = (r - overlap) * n - 0.2 * downSlope + Vec3(0, 0.37 * cell, 0);
-    s->dt = s->minCollisionTime(1.0) / 50.0;
-    s->skin = 0.001;
-    return s;
-}
-
-} // namespace
-
 TEST(MeshWall, SphereRollsAndSlidesOnATessellatedInclineAsOnAPlane) {
     const double theta = 20.0 * kPi / 180.0, g = 9.81;
     const Vec3 downSlope(std::cos(theta), 0.0, -std::sin(theta));
@@ -203,8 +149,8 @@ TEST(MeshWall, SphereRollsAndSlidesOnATessellatedInclineAsOnAPlane) {
                                     ? 5.0 / 7.0 * g * std::sin(theta)
                                     : g * (std::sin(theta) - mu * std::cos(theta));
         const double cell = 0.002;
-        auto onMesh = incline(true, theta, mu, cell);
-        auto onPlane = incline(false, theta, mu, cell);
+        auto onMesh = demtest::incline(true, theta, mu, cell);
+        auto onPlane = demtest::incline(false, theta, mu, cell);
         onMesh->initialise();
         onPlane->initialise();
         const double weight = onMesh->particles.mass[0] * g;

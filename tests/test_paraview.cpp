@@ -39,6 +39,24 @@ bool replaceValue(std::string& text, const std::string& key, const std::string& 
     return true;
 }
 
+/// Runs a tools/paraview script under pvbatch and Xvfb with `args`; returns its exit code and
+/// puts what it printed in `out`. pvbatch under Xvfb now and then dies in the X/GL layer before
+/// or after the script ran (seen under load); such a crash says nothing about our files, so it
+/// is tried once more. A real failure of the check prints "<tag>: FAIL" and is not retried.
+int pvbatch(const std::string& script, const std::string& args, const fs::path& log,
+            const std::string& tag, std::string& out) {
+    const std::string cmd = "timeout 600 xvfb-run -a pvbatch " +
+                            q(std::string(DEM_SOURCE_DIR) + "/tools/paraview/" + script) + " " +
+                            args + " > " + q(log.string()) + " 2>&1";
+    int rc = sh(cmd);
+    out = readText(log);
+    if (rc != 0 && out.find(tag + ": FAIL") == std::string::npos) {
+        rc = sh(cmd);
+        out = readText(log);
+    }
+    return rc;
+}
+
 } // namespace
 
 TEST(ParaView, OpensAndRendersSettlingBoxSnapshots) {
@@ -60,19 +78,9 @@ TEST(ParaView, OpensAndRendersSettlingBoxSnapshots) {
         << readText(dir / "log.txt");
 
     const fs::path png = dir / "snapshots.png";
-    const std::string script = std::string(DEM_SOURCE_DIR) + "/tools/paraview/checkSnapshots.py";
-    const std::string cmd = "timeout 600 xvfb-run -a pvbatch " + q(script) + " " + q(dir.string()) +
-                            " " + q(png.string()) + " > " + q((dir / "pvbatch.txt").string()) +
-                            " 2>&1";
-    int rc = sh(cmd);
-    std::string out = readText(dir / "pvbatch.txt");
-    // pvbatch under Xvfb now and then dies in the X/GL layer before or after the script ran
-    // (seen under load); such a crash says nothing about our files, so try once more. A real
-    // failure of the check prints "checkSnapshots: FAIL" and is not retried.
-    if (rc != 0 && out.find("checkSnapshots: FAIL") == std::string::npos) {
-        rc = sh(cmd);
-        out = readText(dir / "pvbatch.txt");
-    }
+    std::string out;
+    const int rc = pvbatch("checkSnapshots.py", q(dir.string()) + " " + q(png.string()),
+                           dir / "pvbatch.txt", "checkSnapshots", out);
     EXPECT_EQ(rc, 0) << out;
     EXPECT_NE(out.find("checkSnapshots: OK"), std::string::npos) << out;
     EXPECT_NE(out.find("XDMF Reader: 6 time steps"), std::string::npos) << out;
@@ -83,4 +91,40 @@ TEST(ParaView, OpensAndRendersSettlingBoxSnapshots) {
     EXPECT_EQ(img.compare(0, 8, std::string("\x89PNG\r\n\x1a\n", 8)), 0) << "not a PNG";
     // a white frame with only the colour bar compresses to a few kB; ~1200 shaded spheres do not
     EXPECT_GT(img.size(), 30000u) << "the picture looks empty";
+}
+
+TEST(ParaView, OpensAndRendersMillLinerStresses) {
+    if (!have("pvbatch") || !have("xvfb-run") || !have("xauth"))
+        GTEST_SKIP() << "needs pvbatch, xvfb-run and xauth (apt-get install paraview "
+                        "python3-paraview xvfb xauth)";
+    // the ball-mill tutorial, shortened to 0.3 s with a wallStresses record every 0.1 s
+    const fs::path dir = demtest::freshDir("paraview_ballMill");
+    const fs::path tut = fs::path(DEM_SOURCE_DIR) / "tutorials/dry/ballMill";
+    std::string yaml = readText(tut / "dem.yaml");
+    ASSERT_TRUE(replaceValue(yaml, "endTime:", "0.3"));
+    ASSERT_TRUE(replaceValue(yaml, "type: wallStresses, interval:", "0.1"))
+        << "tutorial has no 'type: wallStresses, interval: <number>'";
+    ASSERT_TRUE(replaceValue(yaml, "particles: {interval:", "1"));
+    std::ofstream(dir / "dem.yaml") << yaml;
+    fs::create_directories(dir / "constant");
+    const std::string log = q((dir / "log.txt").string());
+    ASSERT_EQ(sh(q(DEM_RUN_EXE) + " " + q(dir.string()) + " -quiet > " + log + " 2>&1"), 0)
+        << readText(dir / "log.txt");
+
+    const fs::path png = dir / "liner.png";
+    std::string out;
+    const int rc =
+        pvbatch("wallStresses.py",
+                q((dir / "postProcessing/liner/0/mill.xdmf").string()) + " " + q(png.string()) +
+                    " --field impactPower --clip 0 -0.045 0 0 1 0 --camera 0.15 -0.9 0.25",
+                dir / "pvbatch.txt", "wallStresses", out);
+    EXPECT_EQ(rc, 0) << out;
+    EXPECT_NE(out.find("wallStresses: OK"), std::string::npos) << out;
+    EXPECT_NE(out.find("XDMF Reader: 3 time steps"), std::string::npos) << out;
+    EXPECT_NE(out.find("Xdmf3ReaderS: 3 time steps"), std::string::npos) << out;
+    // the charge rubs and hits the liner: the mean impact power over the shell is positive
+    const auto k = out.find("impactPower area-weighted mean ");
+    ASSERT_NE(k, std::string::npos) << out;
+    EXPECT_GT(std::stod(out.substr(k + 31)), 0.0) << out;
+    EXPECT_GT(fs::file_size(png), 30000u) << "the picture looks empty";
 }

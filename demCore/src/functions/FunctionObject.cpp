@@ -3,6 +3,7 @@
 #include "core/Error.hpp"
 #include "functions/HeapAngle.hpp"
 #include "functions/WallForces.hpp"
+#include "functions/WallStresses.hpp"
 #include "io/AtomicFile.hpp"
 #include "io/Dict.hpp"
 #include "sim/Simulation.hpp"
@@ -25,6 +26,12 @@ void FunctionObject::maybeExecute(const Simulation& sim, bool force) {
         execute(sim);
         lastTime_ = t;
     }
+}
+
+std::size_t FunctionObject::wallNamed(const Simulation& sim, const std::string& wall) const {
+    for (std::size_t w = 0; w < sim.walls.size(); ++w)
+        if (sim.walls[w]->name() == wall) return w;
+    throw CaseError("function '" + name_ + "': no wall named '" + wall + "'");
 }
 
 std::ofstream FunctionObject::openDat(const fs::path& caseDir, double startTime,
@@ -75,6 +82,10 @@ const std::vector<std::pair<std::string, FunctionObjectFactory>>& functionObject
                          const Dict& d) { return std::make_unique<HeapAngleFunction>(n, d); }},
         {"wallForces", [](const std::string& n,
                           const Dict& d) { return std::make_unique<WallForcesFunction>(n, d); }},
+        {"wallStresses",
+         [](const std::string& n, const Dict& d) {
+             return std::make_unique<WallStressesFunction>(n, d);
+         }},
     };
     return table;
 }

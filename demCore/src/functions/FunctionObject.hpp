@@ -27,11 +27,15 @@ class FunctionObject {
     /// Called after every step; acts when its interval has passed.
     void maybeExecute(const Simulation& sim, bool force = false);
     virtual void end(const Simulation& sim) { maybeExecute(sim, true); }
+    /// True for functions that read Simulation::wallSamples() (the driver then collects them).
+    virtual bool needsWallSamples() const { return false; }
 
   protected:
     /// Called after every step before the interval test (for running sums; default nothing).
     virtual void everyStep(const Simulation& /*sim*/) {}
     virtual void execute(const Simulation& sim) = 0;
+    /// The index of the wall called `wall`; a CaseError naming this function if there is none.
+    std::size_t wallNamed(const Simulation& sim, const std::string& wall) const;
     /// Opens a .dat file (truncating) with a '#' header line of column names.
     std::ofstream openDat(const std::filesystem::path& caseDir, double startTime,
                           const std::string& file, const std::vector<std::string>& columns);

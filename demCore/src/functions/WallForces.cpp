@@ -25,14 +25,8 @@ void WallForcesFunction::start(const Simulation& sim, const std::filesystem::pat
         for (std::size_t w = 0; w < sim.walls.size(); ++w)
             walls_.push_back(w);
     } else {
-        for (const std::string& n : names_) {
-            std::size_t w = 0;
-            while (w < sim.walls.size() && sim.walls[w]->name() != n)
-                ++w;
-            if (w == sim.walls.size())
-                throw CaseError("function '" + name_ + "': no wall named '" + n + "'");
-            walls_.push_back(w);
-        }
+        for (const std::string& n : names_)
+            walls_.push_back(wallNamed(sim, n));
     }
     out_.clear();
     for (const std::size_t w : walls_)

@@ -2,6 +2,7 @@
 
 #include "core/Error.hpp"
 #include "io/AtomicFile.hpp"
+#include "io/Hdf5File.hpp"
 
 #include <hdf5.h>
 
@@ -16,36 +17,14 @@ namespace fs = std::filesystem;
 
 const std::vector<std::pair<std::string, int>>& snapshotFields() {
     static const std::vector<std::pair<std::string, int>> f = {
-        {"position", 3},    {"velocity", 3},  {"angularVelocity", 3},
-        {"orientation", 4}, {"force", 3},     {"radius", 1},
-        {"id", 1},          {"type", 1},      {"halfAxes", 3},
+        {"position", 3},    {"velocity", 3},   {"angularVelocity", 3},
+        {"orientation", 4}, {"force", 3},      {"radius", 1},
+        {"id", 1},          {"type", 1},       {"halfAxes", 3},
         {"exponents", 2},   {"shapeTensor", 9}};
     return f;
 }
 
 namespace {
-
-void writeDataset(hid_t file, const char* name, hid_t type, const void* data, hsize_t n,
-                  int comps) {
-    hsize_t dims[2] = {n, static_cast<hsize_t>(comps)};
-    const hid_t space = H5Screate_simple(comps == 1 ? 1 : 2, dims, nullptr);
-    const hid_t ds = H5Dcreate2(file, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    herr_t st = -1;
-    if (ds >= 0) {
-        st = n > 0 ? H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) : 0;
-        H5Dclose(ds);
-    }
-    H5Sclose(space);
-    if (st < 0) throw RunError(std::string("HDF5: cannot write dataset ") + name);
-}
-
-void writeScalarAttr(hid_t file, const char* name, hid_t type, const void* v) {
-    const hid_t space = H5Screate(H5S_SCALAR);
-    const hid_t a = H5Acreate2(file, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
-    H5Awrite(a, type, v);
-    H5Aclose(a);
-    H5Sclose(space);
-}
 
 std::string snapshotName(std::uint64_t step) {
     char buf[64];
@@ -114,17 +93,15 @@ void SnapshotWriter::start(bool restart, double time) {
 void SnapshotWriter::write(const ParticleStore& p, double time, std::uint64_t step) {
     const std::string name = snapshotName(step);
     const fs::path target = dir_ / name;
-    const fs::path tmp = dir_ / ("." + name + ".tmp");
     const std::size_t n = p.nOwned();
 
     std::vector<double> buf3(3 * n), buf4(4 * n);
-    const hid_t f = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-    if (f < 0) throw RunError("HDF5: cannot create " + tmp.string());
+    Hdf5Output f(target);
     auto vec3 = [&](const char* field, const std::vector<Vec3>& v) {
         for (std::size_t i = 0; i < n; ++i)
             for (int k = 0; k < 3; ++k)
                 buf3[3 * i + k] = v[i][k];
-        writeDataset(f, field, H5T_NATIVE_DOUBLE, buf3.data(), n, 3);
+        f.write(field, buf3.data(), n, 3);
     };
     vec3("position", p.x);
     vec3("velocity", p.v);
@@ -136,8 +113,8 @@ void SnapshotWriter::write(const ParticleStore& p, double time, std::uint64_t st
         buf4[4 * i + 2] = p.q[i].y();
         buf4[4 * i + 3] = p.q[i].z();
     }
-    writeDataset(f, "orientation", H5T_NATIVE_DOUBLE, buf4.data(), n, 4);
-    writeDataset(f, "radius", H5T_NATIVE_DOUBLE, p.radius.data(), n, 1);
+    f.write("orientation", buf4.data(), n, 4);
+    f.write("radius", p.radius.data(), n, 1);
     // Shape: half axes and exponents (a sphere is r, r, r with 2, 2), and R diag(a, b, c) R^T,
     // which ParaView's Tensor Glyph filter turns into an oriented, scaled glyph (docs/models/
     // superquadric.md)
@@ -159,20 +136,18 @@ void SnapshotWriter::write(const ParticleStore& p, double time, std::uint64_t st
             for (int c = 0; c < 3; ++c)
                 tensor[9 * i + 3 * r + c] = T(r, c);
     }
-    writeDataset(f, "halfAxes", H5T_NATIVE_DOUBLE, axes.data(), n, 3);
-    writeDataset(f, "exponents", H5T_NATIVE_DOUBLE, expo.data(), n, 2);
-    writeDataset(f, "shapeTensor", H5T_NATIVE_DOUBLE, tensor.data(), n, 9);
-    writeDataset(f, "id", H5T_NATIVE_INT64, p.id.data(), n, 1);
-    writeDataset(f, "type", H5T_NATIVE_INT, p.type.data(), n, 1);
+    f.write("halfAxes", axes.data(), n, 3);
+    f.write("exponents", expo.data(), n, 2);
+    f.write("shapeTensor", tensor.data(), n, 9);
+    f.write("id", p.id.data(), n, 1);
+    f.write("type", p.type.data(), n, 1);
     // vertex connectivity 0..n-1 for the XDMF Polyvertex topology (see writeIndex)
     std::vector<std::int64_t> conn(n);
     std::iota(conn.begin(), conn.end(), std::int64_t{0});
-    writeDataset(f, "connectivity", H5T_NATIVE_INT64, conn.data(), n, 1);
-    writeScalarAttr(f, "time", H5T_NATIVE_DOUBLE, &time);
-    const unsigned long long st = step;
-    writeScalarAttr(f, "step", H5T_NATIVE_ULLONG, &st);
-    if (H5Fclose(f) < 0) throw RunError("HDF5: cannot close " + tmp.string());
-    commitFile(tmp, target);
+    f.write("connectivity", conn.data(), n, 1);
+    f.attribute("time", time);
+    f.attribute("step", static_cast<unsigned long long>(step));
+    f.commit();
 
     snaps_.erase(std::remove_if(snaps_.begin(), snaps_.end(),
                                 [&](const SnapshotInfo& s) { return s.file == name; }),

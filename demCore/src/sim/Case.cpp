@@ -585,6 +585,9 @@ void readTimeAndOutput(const Dict& root, Case& c) {
     sim.trackEnergy = false;
     for (const auto& fo : rc.functions)
         if (dynamic_cast<const EnergyFunction*>(fo.get())) sim.trackEnergy = true;
+    sim.recordWallSamples = false;
+    for (const auto& fo : rc.functions)
+        if (fo->needsWallSamples()) sim.recordWallSamples = true;
 }
 
 } // namespace

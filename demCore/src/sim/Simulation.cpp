@@ -142,6 +142,18 @@ void Simulation::step() {
     }
 
     if (trackEnergy) bookEnergy();
+    if (recordWallSamples) rateWallSamples();
+}
+
+void Simulation::rateWallSamples() {
+    const ParticleStore& p = particles;
+    for (WallSample& s : wallSamples_) {
+        const Wall& wall = *walls[static_cast<std::size_t>(s.wall)];
+        const Vec3 vRel = p.v[s.particle] + p.omega[s.particle].cross(s.arm) -
+                          wall.surfaceVelocity(p.x[s.particle] + s.arm);
+        s.impactPower = -s.normalDamping.dot(vRel);
+        s.shearPower = -s.tangentialLoss.dot(vRel) + s.slipDissipation / dt;
+    }
 }
 
 void Simulation::advanceHintTravel() {
@@ -371,6 +383,7 @@ void Simulation::wallContacts() {
         ThreadLocal& tl = threadLocal_[omp_get_thread_num()];
         tl.wallForce.assign(nw, Vec3::Zero());
         tl.wallTorque.assign(nw, Vec3::Zero());
+        tl.wallSamples.clear();
         WallTouch touch[Wall::kMaxTouches];
 #pragma omp for schedule(static)
         for (std::size_t r = 0; r < nRows; ++r)
@@ -407,6 +420,12 @@ void Simulation::wallContacts() {
                     tl.wallTorque[w] -=
                         (point - wall.torqueCentre()).cross(f.force) + f.rollingTorque;
 
+                    if (recordWallSamples)
+                        tl.wallSamples.push_back(
+                            {static_cast<std::int32_t>(w), t.facet >= 0 ? t.facet : t.element,
+                             static_cast<std::uint32_t>(i), armI, t.normal, -f.force, 0.0, 0.0,
+                             f.normalDamping, f.tangentialDamping + f.friction,
+                             f.slipDissipation});
                     ++tl.counter.stats.wallContacts;
                     tl.counter.count(t.overlap / (2.0 * p.equivalentRadius(i)), f);
                     if (trackEnergy)
@@ -418,6 +437,10 @@ void Simulation::wallContacts() {
                 wc.touch = next; // touches that ended are forgotten
             }
     }
+    wallSamples_.clear();
+    if (recordWallSamples)
+        for (const ThreadLocal& tl : threadLocal_)
+            wallSamples_.insert(wallSamples_.end(), tl.wallSamples.begin(), tl.wallSamples.end());
 }
 
 void Simulation::bookRecords(const std::vector<ContactRecord>& records, EnergyTally& t) const {

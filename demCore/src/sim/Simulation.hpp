@@ -120,6 +120,25 @@ class Simulation {
     const std::vector<Vec3>& wallForces() const { return wallForce_; }
     const std::vector<Vec3>& wallTorques() const { return wallTorque_; }
 
+    /// Loads of every wall contact of the last step, for per-area statistics (wallStresses).
+    /// Collected only while recordWallSamples is set (costs a copy per wall contact).
+    struct WallSample {
+        std::int32_t wall, facet; ///< facet: WallTouch::facet, or the element when it is -1
+        std::uint32_t particle;
+        Vec3 arm;    ///< contact point - particle centre
+        Vec3 normal; ///< unit, from the wall into the particle
+        Vec3 force;  ///< on the wall
+        /// Rates of dissipation, W: by the normal dashpot (impact), and by the tangential
+        /// dashpot and sliding (shear, abrasion). Taken with the step's end velocities, as the
+        /// energy function books them, so over a wall they sum to its normal and tangential
+        /// columns.
+        double impactPower = 0.0, shearPower = 0.0;
+        Vec3 normalDamping, tangentialLoss; ///< the dissipative force parts on the particle
+        double slipDissipation;             ///< spring energy released by sliding, J
+    };
+    bool recordWallSamples = false;
+    const std::vector<WallSample>& wallSamples() const { return wallSamples_; }
+
     std::mt19937_64& rng() { return rng_; }
     const std::mt19937_64& rng() const { return rng_; }
 
@@ -150,6 +169,8 @@ class Simulation {
     void advanceHintTravel();
     void pairContacts();
     void wallContacts();
+    /// The dissipation rates of the wall samples, once the velocities are synchronised.
+    void rateWallSamples();
     void bookEnergy();
     void bookRecords(const std::vector<ContactRecord>& records, EnergyTally& t) const;
     PairKernel pairKernel() const;
@@ -165,6 +186,7 @@ class Simulation {
     struct ThreadLocal {
         std::vector<Vec3> force, torque; ///< pair loads of threads > 0, summed afterwards
         std::vector<Vec3> wallForce, wallTorque;
+        std::vector<WallSample> wallSamples;
         ContactCounter counter;
     };
     std::vector<ThreadLocal> threadLocal_;
@@ -172,6 +194,7 @@ class Simulation {
     NeighbourList nlist_;
     WallContactList wallList_;
     std::vector<Vec3> wallForce_, wallTorque_;
+    std::vector<WallSample> wallSamples_;
     EnergyTally tally_;
     ContactStats stats_;
     double time_ = 0.0;

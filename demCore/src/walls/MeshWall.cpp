@@ -43,16 +43,21 @@ int MeshWall::touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out,
                     normal,
                     overlap,
                     p.equivalentRadius(i),
-                    Vec3(surface - 0.5 * overlap * normal)};
+                    Vec3(surface - 0.5 * overlap * normal),
+                    q.triangle};
     }
     return m;
+}
+
+Vec3 MeshWall::placed(const Vec3& ref) const {
+    return centre_ + rotation_ * (ref - motion_.origin);
 }
 
 std::vector<Triangle> MeshWall::placedTriangles() const {
     std::vector<Triangle> out = mesh_.soup();
     for (Triangle& t : out)
         for (Vec3& v : t)
-            v = centre_ + rotation_ * (v - motion_.origin);
+            v = placed(v);
     return out;
 }
 

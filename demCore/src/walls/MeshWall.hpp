@@ -28,6 +28,8 @@ class MeshWall final : public Wall {
                   double margin) const override;
 
     const TriangleMesh& mesh() const { return mesh_; }
+    /// Where a point of the reference geometry is now.
+    Vec3 placed(const Vec3& ref) const;
     /// The mesh where it is now, as triangles (for output).
     std::vector<Triangle> placedTriangles() const;
 

@@ -21,6 +21,9 @@ struct WallTouch {
     double overlap = 0.0;     ///< negative: a gap (only reported when a margin is asked for)
     double effRadius = 0.0;   ///< curvature-corrected radius for Hertz (r for flat faces)
     Vec3 point;               ///< contact point, the middle of the overlap (world)
+    /// The area piece its loads are booked on (wall stresses): the triangle of a mesh touched
+    /// at a face, edge or vertex; -1: the element itself (flat faces, shells).
+    std::int32_t facet = -1;
 };
 
 /// The point of particle i farthest along -n (the deepest into a wall whose normal n points

@@ -4,6 +4,8 @@
 # numbers below (walls[0], type mill) and written to constant/mill.stl for ParaView.
 # The wallForces function object records the torque on the shell and the power its drive
 # delivers (net power, as plants report it); ./Allrun prints the mean and plots power.png.
+# wallStresses (named liner) writes the shell's time-averaged stresses and impact / shear power
+# per triangle for ParaView; ./Allrun renders the shear power to liner.png when ParaView is there.
 time:
   endTime: 4.0
   stepsPerCollision: 20
@@ -54,3 +56,4 @@ output:
 functions:
   power: {type: wallForces, interval: 0.01}
   energy: {type: energy, interval: 0.01}
+  liner: {type: wallStresses, interval: 1.0}   # per-triangle stresses and wear energies

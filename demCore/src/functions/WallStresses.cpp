@@ -1,0 +1,186 @@
+#include "functions/WallStresses.hpp"
+
+#include "core/Error.hpp"
+#include "io/AtomicFile.hpp"
+#include "io/Dict.hpp"
+#include "io/Hdf5File.hpp"
+#include "sim/Simulation.hpp"
+#include "walls/MeshWall.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+namespace dem {
+
+namespace fs = std::filesystem;
+
+WallStressesFunction::WallStressesFunction(const std::string& name, const Dict& d)
+    : FunctionObject(name, d) {
+    if (d.has("walls")) names_ = d.getStringList("walls");
+    d.rejectUnknown({"type", "interval", "walls"});
+}
+
+void WallStressesFunction::start(const Simulation& sim, const fs::path& caseDir) {
+    std::vector<std::size_t> chosen;
+    if (names_.empty()) {
+        for (std::size_t w = 0; w < sim.walls.size(); ++w)
+            if (dynamic_cast<const MeshWall*>(sim.walls[w].get())) chosen.push_back(w);
+        if (chosen.empty())
+            throw CaseError("function '" + name_ +
+                            "': no triangle-mesh wall (mesh, mill, hopper, screenDeck, chute, "
+                            "terrain) to take stresses on");
+    } else {
+        for (const std::string& n : names_) {
+            const std::size_t w = wallNamed(sim, n);
+            if (!dynamic_cast<const MeshWall*>(sim.walls[w].get()))
+                throw CaseError("function '" + name_ + "': wall '" + n + "' is a " +
+                                sim.walls[w]->kind() +
+                                " wall; wallStresses needs a triangle-mesh wall (mesh, mill, "
+                                "hopper, screenDeck, chute, terrain)");
+            chosen.push_back(w);
+        }
+    }
+    dir_ = caseDir / "postProcessing" / name_ / timeName(sim.time());
+    fs::create_directories(dir_);
+    walls_.clear();
+    slot_.assign(sim.walls.size(), -1);
+    for (const std::size_t w : chosen) {
+        const auto& mesh = static_cast<const MeshWall&>(*sim.walls[w]).mesh();
+        const std::size_t nt = mesh.nTriangles();
+        Tally t;
+        t.wall = w;
+        t.nVertices = mesh.nVertices();
+        for (auto* v :
+             {&t.fn, &t.ft, &t.eImpact, &t.eShear, &t.contacts, &t.eImpactAll, &t.eShearAll})
+            v->assign(nt, 0.0);
+        t.f.assign(3 * nt, 0.0);
+        slot_[w] = static_cast<int>(walls_.size());
+        walls_.push_back(std::move(t));
+        // a fresh start: the records of an earlier run in this directory are gone from the index
+        writeIndex(walls_.back(), sim.walls[w]->name());
+    }
+    timeAtRecord_ = sim.time();
+}
+
+void WallStressesFunction::everyStep(const Simulation& sim) {
+    const double dt = sim.dt;
+    for (const Simulation::WallSample& s : sim.wallSamples()) {
+        const int k = slot_[static_cast<std::size_t>(s.wall)];
+        if (k < 0) continue;
+        Tally& t = walls_[static_cast<std::size_t>(k)];
+        const auto e = static_cast<std::size_t>(s.facet);
+        const double fn = s.force.dot(s.normal);
+        t.fn[e] -= dt * fn;
+        t.ft[e] += dt * (s.force - fn * s.normal).norm();
+        for (int c = 0; c < 3; ++c)
+            t.f[3 * e + c] += dt * s.force[c];
+        t.eImpact[e] += dt * s.impactPower;
+        t.eShear[e] += dt * s.shearPower;
+        t.eImpactAll[e] += dt * s.impactPower;
+        t.eShearAll[e] += dt * s.shearPower;
+        t.contacts[e] += dt;
+    }
+}
+
+void WallStressesFunction::execute(const Simulation& sim) {
+    const double span = sim.time() - timeAtRecord_;
+    if (span <= 0.0) return; // nothing to average yet (the record at the start)
+    char stepName[32];
+    std::snprintf(stepName, sizeof stepName, "_%010llu.h5",
+                  static_cast<unsigned long long>(sim.stepCount()));
+    for (Tally& t : walls_) {
+        const auto& wall = static_cast<const MeshWall&>(*sim.walls[t.wall]);
+        const TriangleMesh& mesh = wall.mesh();
+        const std::size_t nt = mesh.nTriangles(), nv = mesh.nVertices();
+        Fields& out = t.last;
+        for (auto* v : {&out.normalStress, &out.shearStress, &out.impactPower, &out.shearPower,
+                        &out.impactEnergy, &out.shearEnergy, &out.contacts, &out.area})
+            v->assign(nt, 0.0);
+        out.traction.assign(3 * nt, 0.0);
+        for (std::size_t e = 0; e < nt; ++e) {
+            const double a = mesh.area(e);
+            out.area[e] = a;
+            out.contacts[e] = t.contacts[e] / span;
+            if (!(a > 0.0)) continue; // degenerate: never touched
+            const double per = 1.0 / (span * a);
+            out.normalStress[e] = t.fn[e] * per;
+            out.shearStress[e] = t.ft[e] * per;
+            for (int c = 0; c < 3; ++c)
+                out.traction[3 * e + c] = t.f[3 * e + c] * per;
+            out.impactPower[e] = t.eImpact[e] * per;
+            out.shearPower[e] = t.eShear[e] * per;
+            out.impactEnergy[e] = t.eImpactAll[e] / a;
+            out.shearEnergy[e] = t.eShearAll[e] / a;
+        }
+
+        // the surface where it is now, and its fields
+        std::vector<double> xyz(3 * nv);
+        for (std::size_t v = 0; v < nv; ++v) {
+            const Vec3 x = wall.placed(mesh.vertex(v));
+            for (int c = 0; c < 3; ++c)
+                xyz[3 * v + c] = x[c];
+        }
+        std::vector<std::int64_t> conn(3 * nt);
+        for (std::size_t e = 0; e < nt; ++e)
+            for (int c = 0; c < 3; ++c)
+                conn[3 * e + c] = mesh.triangle(e)[static_cast<std::size_t>(c)];
+        const std::string file = wall.name() + stepName;
+        Hdf5Output h5(dir_ / file);
+        h5.write("points", xyz.data(), nv, 3);
+        h5.write("triangles", conn.data(), nt, 3);
+        h5.write("normalStress", out.normalStress.data(), nt);
+        h5.write("shearStress", out.shearStress.data(), nt);
+        h5.write("traction", out.traction.data(), nt, 3);
+        h5.write("impactPower", out.impactPower.data(), nt);
+        h5.write("shearPower", out.shearPower.data(), nt);
+        h5.write("impactEnergy", out.impactEnergy.data(), nt);
+        h5.write("shearEnergy", out.shearEnergy.data(), nt);
+        h5.write("contacts", out.contacts.data(), nt);
+        h5.write("area", out.area.data(), nt);
+        h5.attribute("time", sim.time());
+        h5.attribute("averagedOver", span);
+        h5.commit();
+        t.records.push_back({file, sim.time()});
+        writeIndex(t, wall.name());
+
+        for (auto* v : {&t.fn, &t.ft, &t.eImpact, &t.eShear, &t.contacts})
+            std::fill(v->begin(), v->end(), 0.0);
+        std::fill(t.f.begin(), t.f.end(), 0.0);
+    }
+    timeAtRecord_ = sim.time();
+}
+
+void WallStressesFunction::writeIndex(const Tally& t, const std::string& wallName) const {
+    const std::string nt = std::to_string(t.fn.size()), nv = std::to_string(t.nVertices);
+    std::ostringstream x;
+    x.precision(17);
+    x << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
+      << "<Xdmf Version=\"2.0\">\n <Domain>\n"
+      << "  <Grid Name=\"" << wallName
+      << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (const Record& r : t.records) {
+        auto item = [&](const std::string& rows, int comps, const char* field, const char* type) {
+            return "<DataItem Dimensions=\"" + rows +
+                   (comps > 1 ? " " + std::to_string(comps) : "") + "\" NumberType=\"" + type +
+                   "\" Precision=\"8\" Format=\"HDF\">" + r.file + ":/" + field + "</DataItem>";
+        };
+        x << "   <Grid Name=\"" << r.file << "\" GridType=\"Uniform\">\n"
+          << "    <Time Value=\"" << r.time << "\"/>\n"
+          << "    <Topology TopologyType=\"Triangle\" NumberOfElements=\"" << nt << "\">\n     "
+          << item(nt, 3, "triangles", "Int") << "\n    </Topology>\n"
+          << "    <Geometry GeometryType=\"XYZ\">\n     " << item(nv, 3, "points", "Float")
+          << "\n    </Geometry>\n";
+        for (const char* f : {"normalStress", "shearStress", "traction", "impactPower",
+                              "shearPower", "impactEnergy", "shearEnergy", "contacts", "area"}) {
+            const bool vec = std::string(f) == "traction";
+            x << "    <Attribute Name=\"" << f << "\" AttributeType=\""
+              << (vec ? "Vector" : "Scalar") << "\" Center=\"Cell\">\n     "
+              << item(nt, vec ? 3 : 1, f, "Float") << "\n    </Attribute>\n";
+        }
+        x << "   </Grid>\n";
+    }
+    x << "  </Grid>\n </Domain>\n</Xdmf>\n";
+    writeFileAtomically(dir_ / (wallName + ".xdmf"), x.str());
+}
+
+} // namespace dem

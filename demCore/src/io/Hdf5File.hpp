@@ -1,0 +1,36 @@
+// An HDF5 file written atomically: datasets go to a temporary sibling, and commit() moves it
+// over the target, so a reader (ParaView, a restart) never meets a half-written file.
+#pragma once
+
+#include <hdf5.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+namespace dem {
+
+class Hdf5Output {
+  public:
+    explicit Hdf5Output(std::filesystem::path target);
+    ~Hdf5Output(); ///< without commit(): the temporary file is removed
+    Hdf5Output(const Hdf5Output&) = delete;
+    Hdf5Output& operator=(const Hdf5Output&) = delete;
+
+    /// An n x comps dataset (1-D when comps == 1) of doubles, 64-bit or 32-bit integers.
+    void write(const char* name, const double* data, std::size_t n, int comps = 1);
+    void write(const char* name, const std::int64_t* data, std::size_t n, int comps = 1);
+    void write(const char* name, const int* data, std::size_t n, int comps = 1);
+    void attribute(const char* name, double v);
+    void attribute(const char* name, unsigned long long v);
+
+    /// Closes the file and renames it over the target.
+    void commit();
+
+  private:
+    void dataset(const char* name, hid_t type, const void* data, std::size_t n, int comps);
+    std::filesystem::path target_, tmp_;
+    hid_t file_ = -1;
+};
+
+} // namespace dem

@@ -1,0 +1,164 @@
+"""ParaView check and picture of a wallStresses record (run with pvbatch, headless under Xvfb):
+
+    xvfb-run -a pvbatch tools/paraview/wallStresses.py WALL.xdmf OUT.png [--field shearPower]
+        [--clip X Y Z NX NY NZ] [--camera X Y Z]
+
+Opens WALL.xdmf (postProcessing/<function>/<time>/<wall>.xdmf) with ParaView's two XDMF readers,
+checks that every time step is a surface of as many triangle cells as the XDMF says (> 0) with
+the cell arrays the function writes, then renders the last step coloured by FIELD (log scale
+where the field is positive) to OUT.png. Prints the field's area-weighted mean. Exits non-zero
+on any failure, naming it.
+"""
+import argparse
+import os
+import sys
+import xml.etree.ElementTree as ET
+
+from paraview import simple as pv
+
+ARRAYS = ("normalStress", "shearStress", "traction", "impactPower", "shearPower",
+          "impactEnergy", "shearEnergy", "contacts", "area")
+READERS = {
+    "XDMF Reader": lambda f: pv.XDMFReader(FileNames=[f]),
+    "Xdmf3ReaderS": lambda f: pv.Xdmf3ReaderS(FileName=[f]),
+}
+failures = []
+
+
+def fail(msg):
+    print("wallStresses: FAIL: " + msg, file=sys.stderr)
+    failures.append(msg)
+
+
+def grids_of(xdmf):
+    coll = ET.parse(xdmf).getroot().find("Domain/Grid")
+    if coll is None or coll.get("CollectionType") != "Temporal":
+        raise RuntimeError("no temporal collection Domain/Grid")
+    return [(float(g.find("Time").get("Value")), int(g.find("Topology").get("NumberOfElements")))
+            for g in coll.findall("Grid")]
+
+
+def cell_arrays(source):
+    cdi = source.GetDataInformation().DataInformation.GetCellDataInformation()
+    return [cdi.GetArrayInformation(k).GetName() for k in range(cdi.GetNumberOfArrays())]
+
+
+def check(label, make, xdmf, grids):
+    try:
+        r = make(xdmf)
+        if hasattr(r, "CellArrayStatus"):
+            r.CellArrayStatus = r.GetProperty("CellArrayInfo")[::2] or r.CellArrayStatus
+        r.UpdatePipelineInformation()
+    except Exception as e:  # noqa: BLE001 - anything ParaView throws is a failure to open
+        fail("%s: cannot open %s: %s" % (label, xdmf, e))
+        return None
+    times = r.TimestepValues
+    times = [times] if isinstance(times, float) else list(times or [])
+    if len(times) != len(grids):
+        fail("%s: %d time steps, the XDMF has %d" % (label, len(times), len(grids)))
+    for k, t in enumerate(times):
+        r.UpdatePipeline(t)
+        info = r.GetDataInformation()
+        cells = info.GetNumberOfCells()
+        if k < len(grids) and cells != grids[k][1]:
+            fail("%s: time %g: %d cells, the XDMF says %d triangles" % (label, t, cells, grids[k][1]))
+        missing = [a for a in ARRAYS if a not in cell_arrays(r)]
+        if missing:
+            fail("%s: time %g: no cell array %s" % (label, t, ", ".join(missing)))
+    print("wallStresses: %s: %d time steps, %d triangles" % (label, len(times), cells))
+    return r, times
+
+
+def render(reader, times, field, out, clip=None, camera=None):
+    t = times[-1]
+    reader.UpdatePipeline(t)
+    # area-weighted mean of the field over the surface, from the data itself
+    data = pv.servermanager.Fetch(reader)
+    if data.IsA("vtkMultiBlockDataSet"):
+        data = data.GetBlock(0)
+    cd = data.GetCellData()
+    f, a = cd.GetArray(field), cd.GetArray("area")
+    total = sum(a.GetValue(i) for i in range(a.GetNumberOfTuples()))
+    mean = sum(f.GetTuple1(i) * a.GetValue(i) for i in range(a.GetNumberOfTuples())) / total
+    print("wallStresses: time %g: %s area-weighted mean %.6g over %.6g m^2" % (t, field, mean, total))
+
+    view = pv.CreateView("RenderView")
+    view.ViewSize = [900, 700]
+    view.ViewTime = t
+    view.OrientationAxesVisibility = 0
+    view.Background = [1, 1, 1]
+    if hasattr(view, "UseColorPaletteForBackground"):
+        view.UseColorPaletteForBackground = 0
+    shown = reader
+    if clip is not None:
+        # cut away what hides the inside (a mill's front end wall), keeping the side the
+        # normal points to
+        shown = pv.Clip(Input=reader, ClipType="Plane")
+        shown.ClipType.Origin = clip[:3]
+        shown.ClipType.Normal = [-c for c in clip[3:]]
+        if hasattr(shown, "Crinkleclip"):
+            shown.Crinkleclip = 1
+        shown.UpdatePipeline(t)
+    disp = pv.Show(shown, view)
+    pv.ColorBy(disp, ("CELLS", field))
+    disp.RescaleTransferFunctionToDataRange(True, False)
+    lut = pv.GetColorTransferFunction(field)
+    lo, hi = f.GetRange()
+    if hi > 0:
+        lut.RescaleTransferFunction(max(hi * 1e-3, lo if lo > 0 else hi * 1e-3), hi)
+        lut.UseLogScale = 1
+    disp.SetScalarBarVisibility(view, True)
+    bar = pv.GetScalarBar(lut, view)
+    bar.Title = field
+    bar.ComponentTitle = ""
+    bar.TitleColor = [0, 0, 0]
+    bar.LabelColor = [0, 0, 0]
+    view.CameraPosition = camera or [0.6, -1.2, 0.4]
+    view.CameraFocalPoint = [0, 0, 0]
+    view.CameraViewUp = [0, 0, 1]
+    view.ResetCamera()
+    pv.Render(view)
+    pv.SaveScreenshot(out, view, ImageResolution=[900, 700])
+    if not (os.path.isfile(out) and os.path.getsize(out) > 1000):
+        fail("no picture written to " + out)
+    print("wallStresses: rendered time %g to %s" % (t, out))
+    # see checkSnapshots.py: the view goes before the X connection does
+    pv.Delete(disp)
+    pv.Delete(view)
+    del view
+
+
+def main():
+    p = argparse.ArgumentParser(prog="wallStresses.py")
+    p.add_argument("xdmf")
+    p.add_argument("png")
+    p.add_argument("--field", default="shearPower", choices=ARRAYS)
+    p.add_argument("--clip", type=float, nargs=6, metavar=("X", "Y", "Z", "NX", "NY", "NZ"),
+                   help="show only the side of this plane its normal points to")
+    p.add_argument("--camera", type=float, nargs=3, help="camera position (looks at the origin)")
+    args = p.parse_args()
+    xdmf = os.path.abspath(args.xdmf)
+    try:
+        grids = grids_of(xdmf)
+    except (OSError, ET.ParseError, RuntimeError, AttributeError, TypeError, ValueError) as e:
+        print("wallStresses: FAIL: %s: %s" % (xdmf, e), file=sys.stderr)
+        return 1
+    if not grids:
+        print("wallStresses: FAIL: %s holds no records" % xdmf, file=sys.stderr)
+        return 1
+    opened = [res for res in (check(k, m, xdmf, grids) for k, m in READERS.items()) if res]
+    if opened:
+        try:
+            render(opened[0][0], opened[0][1], args.field, os.path.abspath(args.png),
+                   args.clip, args.camera)
+        except Exception as e:  # noqa: BLE001
+            fail("rendering failed: %s" % e)
+    if failures:
+        print("wallStresses: %d failure(s)" % len(failures), file=sys.stderr)
+        return 1
+    print("wallStresses: OK")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
