@@ -38,8 +38,19 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(CLI11 QUIET CONFIG)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
+# OpenFOAM v1912 for the coupled solver (tools/openfoam/README.md): Debian's libraries, headers
+# from Debian's source package, prepared by tools/openfoam/prepare-headers.sh (Alltest and
+# Allrun do it). Without them the dry code builds and the coupled tests say why they are skipped.
+option(DEM_WITH_OPENFOAM "Build the coupled solver demFoam when OpenFOAM is there" ON)
+set(DEM_OPENFOAM_FOUND OFF)
+set(DEM_OPENFOAM_REASON "disabled (-DDEM_WITH_OPENFOAM=OFF)")
+if(DEM_WITH_OPENFOAM)
+  include(tools/openfoam/OpenFOAM.cmake)
+endif()
+
 enable_testing()
 add_subdirectory(demCore)
+add_subdirectory(coupling)
 if(DEM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

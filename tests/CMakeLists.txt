@@ -12,12 +12,20 @@ foreach(src ${DEM_TEST_SOURCES})
     string(REGEX REPLACE ".*ctest-label: *([a-z]+).*" "\\1" label "${labelLine}")
   endif()
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE demCore GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE demCore couplingModels GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${DEM_WARNINGS})
   target_compile_definitions(${name} PRIVATE
     DEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    DEM_RUN_EXE="$<TARGET_FILE:demRun>")
+    DEM_RUN_EXE="$<TARGET_FILE:demRun>"
+    DEM_OPENFOAM_REASON="${DEM_OPENFOAM_REASON}"
+    DEM_OPENFOAM_PROJECT_DIR="${DEM_OPENFOAM_PROJECT_DIR}")
   add_dependencies(${name} demRun)
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  if(TARGET demFoam)
+    target_compile_definitions(${name} PRIVATE DEM_FOAM_EXE="$<TARGET_FILE:demFoam>")
+    add_dependencies(${name} demFoam)
+  endif()
+  # a test that cannot run here (no ParaView, no OpenFOAM) shows as skipped, with its reason
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60
+                       SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endforeach()

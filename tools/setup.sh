@@ -8,6 +8,20 @@ DEM_BUILD_PACKAGES=(cmake g++ make libeigen3-dev libyaml-cpp-dev libhdf5-dev lib
                     libgtest-dev libbenchmark-dev python3-matplotlib python3-h5py python3-numpy)
 # what the full test suite needs on top (ParaView opens our XDMF headless under Xvfb)
 DEM_TEST_PACKAGES=(hdf5-tools paraview python3-paraview xvfb xauth)
+# the coupled solver: Debian's OpenFOAM v1912 (libraries, tools, tutorials) and Open MPI;
+# dpkg-dev unpacks OpenFOAM's source package for its headers (tools/openfoam/)
+DEM_OPENFOAM_PACKAGES=(openfoam libopenfoam openfoam-examples openmpi-bin dpkg-dev)
+
+# Prepares OpenFOAM's headers (cached; instant once done). Never fatal: without them the dry
+# code builds and the coupled tests are reported as skipped, with this reason.
+dem_prepare_openfoam() {
+    local why
+    if ! why=$(bash "$DEM_ROOT/tools/openfoam/prepare-headers.sh" 2>&1 >/dev/null); then
+        echo "OpenFOAM headers not prepared; demFoam will not be built: ${why##*FAILED: }"
+        # a configured tree keeps its verdict; configure again once they can be prepared
+        return 0
+    fi
+}
 
 dem_ensure_packages() {
     local missing=() p

@@ -20,6 +20,8 @@ std::size_t ParticleStore::addSphere(ParticleId pid, int materialType, double r,
     q.push_back(Quat::Identity());
     force.push_back(Vec3::Zero());
     torque.push_back(Vec3::Zero());
+    fluidForce.push_back(Vec3::Zero());
+    fluidTorque.push_back(Vec3::Zero());
     nextId_ = std::max(nextId_, pid + 1);
     return nOwned_++;
 }
@@ -51,6 +53,9 @@ void ParticleStore::resizeOwned(std::size_t n) {
         r = Quat::Identity(); // Eigen leaves a default quaternion unset
     for (std::int32_t& s : shape)
         s = -1;
+    for (auto* a : {&fluidForce, &fluidTorque})
+        for (Vec3& f : *a)
+            f.setZero(); // a restart carries no fluid loads: the next exchange sets them
     nOwned_ = n;
     for (const ParticleId i : id)
         nextId_ = std::max(nextId_, i + 1);

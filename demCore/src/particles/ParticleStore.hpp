@@ -40,6 +40,11 @@ struct ParticleStore {
     std::vector<Vec3> force;
     std::vector<Vec3> torque;
 
+    /// Loads from a coupled fluid (drag, pressure gradient, ...; fluid/FluidCoupling.hpp): set
+    /// at each exchange, added to every DEM step's forces until the next. Zero in dry runs.
+    std::vector<Vec3> fluidForce;
+    std::vector<Vec3> fluidTorque;
+
     /// the shapes of the non-spherical particles (shared by particles of equal shape)
     std::vector<ShapeEntry> shapes;
 
@@ -92,7 +97,7 @@ struct ParticleStore {
     /// resizing go through it, so a new array cannot be forgotten).
     template <class F> void forEachArray(F&& f) {
         f(id), f(type), f(shape), f(radius), f(mass), f(invMass), f(invInertia);
-        f(x), f(v), f(omega), f(q), f(force), f(torque);
+        f(x), f(v), f(omega), f(q), f(force), f(torque), f(fluidForce), f(fluidTorque);
     }
 
   private:

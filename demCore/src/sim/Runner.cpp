@@ -3,7 +3,7 @@
 #include "io/AtomicFile.hpp"
 #include "io/Restart.hpp"
 #include "io/SnapshotWriter.hpp"
-#include "sim/Case.hpp"
+#include "sim/CaseRun.hpp"
 
 #include <atomic>
 #include <chrono>
@@ -27,6 +27,8 @@ extern "C" void onStopSignal(int sig) {
 double nextMultiple(double t, double interval) {
     return (std::floor(t / interval * (1 + 1e-12) + 1e-9) + 1.0) * interval;
 }
+const char* const kShapeKeys[5] = {"shapePairs", "shapeEvaluations", "shapeFallbacks",
+                                   "shapeUnresolved", "shapeSkipped"};
 } // namespace
 
 void installStopHandlers() {
@@ -37,14 +39,13 @@ int stopSignal() {
     return gStopSignal.load();
 }
 
-int runCase(Case& c, const RunOptions& opt) {
-    Simulation& sim = c.sim;
-    RunControl& rc = c.control;
+CaseRun::CaseRun(Case& c, const RunOptions& opt)
+    : c(c), sim(c.sim), rc(c.control), opt(opt), log(std::cout), snaps(c.dir / "particles") {}
+
+void CaseRun::start() {
     if (opt.threads > 0) omp_set_num_threads(opt.threads);
-    std::ostream& log = std::cout;
     log.precision(6);
 
-    RestartExtras extras;
     if (opt.restart) {
         const fs::path f = latestRestart(c.dir / "restart");
         readRestart(f, sim, extras);
@@ -70,21 +71,17 @@ int runCase(Case& c, const RunOptions& opt) {
                       << 100 * s0.maxOverlap << " % of a diameter (" << s0.wallContacts
                       << " with walls): keep fill regions inside the walls\n";
     }
-    double overlapSum = extras.count("overlapSum") ? extras["overlapSum"] : 0.0;
-    double overlapSteps = extras.count("overlapSteps") ? extras["overlapSteps"] : 0.0;
-    double overlapMax = extras.count("overlapMax") ? extras["overlapMax"] : 0.0;
+    overlapSum = extras.count("overlapSum") ? extras["overlapSum"] : 0.0;
+    overlapSteps = extras.count("overlapSteps") ? extras["overlapSteps"] : 0.0;
+    overlapMax = extras.count("overlapMax") ? extras["overlapMax"] : 0.0;
     // narrow-phase counts of pairs with a non-sphere, over the whole run (restarts included)
-    const char* shapeKeys[5] = {"shapePairs", "shapeEvaluations", "shapeFallbacks",
-                                "shapeUnresolved", "shapeSkipped"};
-    double shapeCount[5] = {0, 0, 0, 0, 0};
     for (int k = 0; k < 5; ++k)
-        if (extras.count(shapeKeys[k])) shapeCount[k] = extras[shapeKeys[k]];
+        if (extras.count(kShapeKeys[k])) shapeCount[k] = extras[kShapeKeys[k]];
 
     for (auto& e : sim.exchanges) {
         if (opt.restart) e->load(extras);
         e->start(sim, c.dir);
     }
-    SnapshotWriter snaps(c.dir / "particles");
     snaps.start(opt.restart, sim.time());
     for (auto& f : rc.functions)
         f->start(sim, c.dir);
@@ -109,29 +106,32 @@ int runCase(Case& c, const RunOptions& opt) {
             << describeModels(sim);
     }
 
-    const double eps = 1e-9 * sim.dt;
-    double nextSnap =
+    eps = 1e-9 * sim.dt;
+    nextSnap =
         rc.particlesInterval > 0 ? nextMultiple(sim.time(), rc.particlesInterval) : 1e300;
-    double nextRestart =
+    nextRestart =
         rc.restartInterval > 0 ? nextMultiple(sim.time(), rc.restartInterval) : 1e300;
-    double nextLog = rc.logInterval > 0 ? nextMultiple(sim.time(), rc.logInterval) : 1e300;
-    const auto wall0 = std::chrono::steady_clock::now();
-    const std::uint64_t step0 = sim.stepCount();
-    const double t0 = sim.time();
-    auto lastTerm = wall0;
+    nextLog = rc.logInterval > 0 ? nextMultiple(sim.time(), rc.logInterval) : 1e300;
+    wall0 = std::chrono::steady_clock::now();
+    step0 = sim.stepCount();
+    t0 = sim.time();
+    lastTerm = wall0;
 
-    auto saveRestart = [&] {
+}
+
+void CaseRun::saveRestart() {
         extras["overlapSum"] = overlapSum;
         extras["overlapSteps"] = overlapSteps;
         extras["overlapMax"] = overlapMax;
         for (int k = 0; k < 5; ++k)
-            extras[shapeKeys[k]] = shapeCount[k];
+            extras[kShapeKeys[k]] = shapeCount[k];
         for (const auto& e : sim.exchanges)
             e->save(extras);
         writeRestart(c.dir / "restart", sim, extras);
-    };
+}
 
-    while (sim.time() < rc.endTime - 0.5 * sim.dt) {
+bool CaseRun::advanceTo(double tEnd) {
+    while (sim.time() < tEnd - 0.5 * sim.dt) {
         sim.step();
         const ContactStats& st = sim.contactStats();
         if (st.contacts > 0) {
@@ -190,9 +190,14 @@ int runCase(Case& c, const RunOptions& opt) {
                 f->end(sim);
             log << "\nStopped by signal " << sig << " at time " << t
                 << "; restart written. Continue with: demRun " << c.dir.string() << " -restart\n";
-            return 128 + sig;
+            stoppedBy_ = sig;
+            return false;
         }
     }
+    return true;
+}
+
+int CaseRun::finish() {
     if (opt.terminal && !opt.quiet) std::fprintf(stdout, "\n");
 
     snaps.write(sim.particles, sim.time(), sim.stepCount());
@@ -242,6 +247,13 @@ int runCase(Case& c, const RunOptions& opt) {
                   << (meanOverlapPct > 0.5 ? "raise" : "you may lower")
                   << " the stiffness (or use 'targetOverlap').\n";
     return 0;
+}
+
+int runCase(Case& c, const RunOptions& opt) {
+    CaseRun run(c, opt);
+    run.start();
+    if (!run.advanceTo(c.control.endTime)) return 128 + run.stoppedBy();
+    return run.finish();
 }
 
 } // namespace dem

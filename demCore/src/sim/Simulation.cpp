@@ -178,8 +178,8 @@ void Simulation::computeForces() {
     const std::size_t n = p.size();
 #pragma omp parallel for schedule(static) num_threads(nThreads_)
     for (std::size_t i = 0; i < n; ++i) {
-        p.force[i] = p.mass[i] * gravity;
-        p.torque[i].setZero();
+        p.force[i] = p.mass[i] * gravity + p.fluidForce[i];
+        p.torque[i] = p.fluidTorque[i];
     }
     // moving meshes: their candidates hold until the surface can have moved half a skin (the
     // particles have the other half)

@@ -1,0 +1,266 @@
+#include "ParticleCoupling.H"
+
+#include "fluid/FluidCoupling.hpp"
+#include "sim/Simulation.hpp"
+
+#include "fvm.H"
+#include "zeroGradientFvPatchFields.H"
+
+#include <stdexcept>
+
+namespace demfoam {
+
+using namespace Foam;
+
+namespace {
+vector toFoam(const dem::Vec3& v) {
+    return vector(v.x(), v.y(), v.z());
+}
+dem::Vec3 toDem(const vector& v) {
+    return dem::Vec3(v.x(), v.y(), v.z());
+}
+} // namespace
+
+ParticleCoupling::ParticleCoupling(const fvMesh& mesh, const dictionary& dict, dem::Simulation& sim,
+                                   scalar rho, const vector& g)
+    : mesh_(mesh), sim_(sim), rho_(rho), g_(g), solid_(mesh.nCells(), 0.0),
+      KslV_(mesh.nCells(), 0.0), KvV_(mesh.nCells(), Zero) {
+    const word dragName = dict.get<word>("drag");
+    try {
+        drag_ = makeDragLaw(dragName);
+    } catch (const std::invalid_argument& e) {
+        FatalIOErrorInFunction(dict) << "drag: " << e.what() << exit(FatalIOError);
+    }
+    model_ = dict.getOrDefault<word>("voidFraction", "divided");
+    if (model_ != "centre" && model_ != "divided" && model_ != "smoothed")
+        FatalIOErrorInFunction(dict) << "voidFraction: expected one of centre, divided, smoothed; got '"
+                                     << model_ << "'" << exit(FatalIOError);
+    samples_ = dict.getOrDefault<label>("samplesPerDiameter", 3);
+    if (samples_ < 1)
+        FatalIOErrorInFunction(dict) << "samplesPerDiameter: expected >= 1, got " << samples_
+                                     << exit(FatalIOError);
+    if (model_ == "smoothed") {
+        smoothingLength_ = dict.get<scalar>("smoothingLength");
+        if (!(smoothingLength_ > 0))
+            FatalIOErrorInFunction(dict) << "smoothingLength: expected > 0 (m), got "
+                                         << smoothingLength_ << exit(FatalIOError);
+    }
+    alphaMin_ = dict.getOrDefault<scalar>("alphaMin", 0.3);
+    if (!(alphaMin_ > 0 && alphaMin_ < 1))
+        FatalIOErrorInFunction(dict) << "alphaMin: expected 0 < alphaMin < 1, got " << alphaMin_
+                                     << exit(FatalIOError);
+    pressureForce_ = dict.getOrDefault<bool>("pressureGradientForce", true);
+    viscousForce_ = dict.getOrDefault<bool>("viscousForce", false);
+    interval_ = dict.getOrDefault<label>("couplingInterval", 1);
+    if (interval_ < 1)
+        FatalIOErrorInFunction(dict) << "couplingInterval: expected >= 1 fluid steps, got "
+                                     << interval_ << exit(FatalIOError);
+    const word modelType = dict.getOrDefault<word>("modelType", "A");
+    if (modelType != "A")
+        FatalIOErrorInFunction(dict) << "modelType: only A (Zhou et al. 2010 set II: -eps grad p "
+                                        "in the fluid, pressure gradient force on the particles) "
+                                        "is implemented; got '"
+                                     << modelType << "'" << exit(FatalIOError);
+}
+
+void ParticleCoupling::map(const volVectorField& U, const volScalarField& nu) {
+    const dem::ParticleStore& p = sim_.particles;
+    const std::size_t n = p.nOwned();
+    start_.assign(n + 1, 0);
+    shares_.clear();
+    K_.assign(n, 0.0);
+    volume_.assign(n, 0.0);
+    v_.assign(n, dem::Vec3::Zero());
+
+    // 1. the cells each particle's volume lies in, as this rank sees them
+    std::vector<dem::Vec3> pts;
+    List<scalar> found(n, 0.0);
+    std::vector<label> cellOfPoint;
+    std::vector<std::size_t> firstPoint(n + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+        volume_[i] = dem::particleVolume(p, i);
+        v_[i] = p.v[i];
+        firstPoint[i] = pts.size();
+        if (model_ == "centre")
+            pts.push_back(p.x[i]);
+        else
+            dem::volumeSamplePoints(p, i, samples_, pts);
+    }
+    firstPoint[n] = pts.size();
+    cellOfPoint.resize(pts.size());
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+        cellOfPoint[k] = mesh_.findCell(toFoam(pts[k]));
+    }
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t k = firstPoint[i]; k < firstPoint[i + 1]; ++k)
+            if (cellOfPoint[k] >= 0) found[i] += 1.0;
+    // a particle's points may lie on several ranks: weights are shares of all found points
+    Pstream::listCombineGather(found, plusEqOp<scalar>());
+    Pstream::listCombineScatter(found);
+
+    // 2. weights, and the fluid state at each particle (summed over ranks)
+    List<scalar> epsAt(n, 0.0), nuAt(n, 0.0);
+    List<vector> UAt(n, Zero);
+    solid_ = 0.0;
+    mapped_ = 0, lost_ = 0;
+    particleVolume_ = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        start_[i] = static_cast<label>(shares_.size());
+        particleVolume_ += volume_[i];
+        if (found[i] == 0) continue;
+        const scalar w = 1.0 / found[i];
+        for (std::size_t k = firstPoint[i]; k < firstPoint[i + 1]; ++k) {
+            const label c = cellOfPoint[k];
+            if (c < 0) continue;
+            // several points of one particle in one cell: one share
+            if (!shares_.empty() && static_cast<label>(shares_.size()) > start_[i] &&
+                shares_.back().cell == c)
+                shares_.back().weight += w;
+            else
+                shares_.push_back({c, w});
+            solid_[c] += w * volume_[i];
+        }
+    }
+    start_[n] = static_cast<label>(shares_.size());
+    inMesh_.assign(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+        inMesh_[i] = found[i] > 0;
+        if (inMesh_[i])
+            ++mapped_;
+        else
+            ++lost_;
+    }
+
+    // the void fraction the drag sees: after smoothing and the lower bound
+    scalarField eps(mesh_.nCells());
+    {
+        scalarField s(solid_ / mesh_.V().field());
+        if (model_ == "smoothed") smooth(s);
+        eps = max(1.0 - s, alphaMin_);
+    }
+    for (std::size_t i = 0; i < n; ++i)
+        for (label s = start_[i]; s < start_[i + 1]; ++s) {
+            const Share& sh = shares_[s];
+            epsAt[i] += sh.weight * eps[sh.cell];
+            UAt[i] += sh.weight * U[sh.cell];
+            nuAt[i] += sh.weight * nu[sh.cell];
+        }
+    Pstream::listCombineGather(epsAt, plusEqOp<scalar>());
+    Pstream::listCombineScatter(epsAt);
+    Pstream::listCombineGather(UAt, plusEqOp<vector>());
+    Pstream::listCombineScatter(UAt);
+    Pstream::listCombineGather(nuAt, plusEqOp<scalar>());
+    Pstream::listCombineScatter(nuAt);
+
+    // 3. each particle's exchange coefficient, the same on every rank
+    KslV_ = 0.0;
+    KvV_ = Zero;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (found[i] == 0) continue;
+        DragInput in;
+        in.voidFraction = epsAt[i];
+        in.diameter = 2.0 * p.equivalentRadius(i);
+        in.slip = mag(UAt[i] - toFoam(v_[i]));
+        in.rho = rho_;
+        in.mu = rho_ * nuAt[i];
+        K_[i] = drag_->coefficient(in);
+        for (label s = start_[i]; s < start_[i + 1]; ++s) {
+            const Share& sh = shares_[s];
+            KslV_[sh.cell] += sh.weight * K_[i];
+            KvV_[sh.cell] += sh.weight * K_[i] * toFoam(v_[i]);
+        }
+    }
+}
+
+void ParticleCoupling::smooth(scalarField& solid) const {
+    // one implicit diffusion step, (1 - L^2 lap) s' = s with zero-gradient walls: conserves the
+    // total solid volume and spreads a particle larger than its cell over a length L
+    volScalarField s(IOobject("solidFractionSmoothing", mesh_.time().timeName(), mesh_,
+                              IOobject::NO_READ, IOobject::NO_WRITE, false),
+                     mesh_, dimensionedScalar("zero", dimless, 0.0), zeroGradientFvPatchScalarField::typeName);
+    s.primitiveFieldRef() = solid;
+    s.correctBoundaryConditions();
+    const dimensionedScalar L2("L2", dimArea, smoothingLength_ * smoothingLength_);
+    fvScalarMatrix eqn(fvm::Sp(dimensionedScalar("one", dimless, 1.0), s) - fvm::laplacian(L2, s));
+    eqn.source() += solid * mesh_.V().field();
+    eqn.solve(mesh_.solverDict("voidFractionSmoothing"));
+    solid = s.primitiveField();
+}
+
+void ParticleCoupling::setFields(volScalarField& voidfraction, volScalarField& Ksl,
+                                 volVectorField& Us) const {
+    scalarField s(solid_ / mesh_.V().field());
+    if (model_ == "smoothed") smooth(s);
+    voidfraction.primitiveFieldRef() = max(1.0 - s, alphaMin_);
+    voidfraction.correctBoundaryConditions();
+    Ksl.primitiveFieldRef() = KslV_ / mesh_.V().field();
+    Ksl.correctBoundaryConditions();
+    forAll(Us, c) Us[c] = KslV_[c] > 0 ? vector(KvV_[c] / KslV_[c]) : vector(Zero);
+    Us.correctBoundaryConditions();
+}
+
+void ParticleCoupling::giveLoads(const volVectorField& U, const volScalarField& p,
+                                 const volScalarField& nuEff) {
+    dem::ParticleStore& ps = sim_.particles;
+    const std::size_t n = ps.nOwned();
+    if (n != K_.size())
+        FatalErrorInFunction << "the DEM has " << label(n) << " particles, the last map "
+                             << label(K_.size()) << ": map before every exchange" << exit(FatalError);
+    const volVectorField gradP(fvc::grad(p));
+    tmp<volVectorField> viscous;
+    if (viscousForce_) viscous = fvc::laplacian(nuEff, U);
+    List<vector> force(n, Zero);
+    for (std::size_t i = 0; i < n; ++i) {
+        for (label s = start_[i]; s < start_[i + 1]; ++s) {
+            const Share& sh = shares_[s];
+            vector f = sh.weight * K_[i] * (U[sh.cell] - toFoam(v_[i]));
+            if (pressureForce_) f -= sh.weight * rho_ * volume_[i] * gradP[sh.cell];
+            if (viscousForce_) f += sh.weight * rho_ * volume_[i] * viscous()[sh.cell];
+            force[i] += f;
+        }
+    }
+    Pstream::listCombineGather(force, plusEqOp<vector>());
+    Pstream::listCombineScatter(force);
+
+    // drag alone, for the conservation check: recomputed from the same terms
+    List<vector> drag(n, Zero);
+    for (std::size_t i = 0; i < n; ++i)
+        for (label s = start_[i]; s < start_[i + 1]; ++s)
+            drag[i] += shares_[s].weight * K_[i] * (U[shares_[s].cell] - toFoam(v_[i]));
+    Pstream::listCombineGather(drag, plusEqOp<vector>());
+    Pstream::listCombineScatter(drag);
+
+    std::vector<dem::Vec3> F(n), T(n, dem::Vec3::Zero());
+    dragOnParticles_ = Zero;
+    totalLoad_ = Zero;
+    for (std::size_t i = 0; i < n; ++i) {
+        vector f = force[i];
+        // buoyancy: p carries no hydrostatic part, so the weight of displaced fluid is explicit
+        if (pressureForce_ && inMesh_[i]) f -= rho_ * volume_[i] * g_;
+        F[i] = toDem(f);
+        dragOnParticles_ += drag[i];
+        totalLoad_ += f;
+    }
+    dem::setFluidLoads(ps, F, T);
+}
+
+vector ParticleCoupling::fluidDragLoss(const volVectorField& U) const {
+    vector loss = Zero;
+    forAll(KslV_, c) loss += KslV_[c] * U[c] - KvV_[c];
+    reduce(loss, sumOp<vector>());
+    return loss;
+}
+
+scalar ParticleCoupling::mappedSolidVolume() const {
+    return gSum(solid_);
+}
+
+void ParticleCoupling::report(Ostream& os) const {
+    os << "Coupling: " << mapped_ << " particles mapped";
+    if (lost_) os << " (" << lost_ << " outside the mesh)";
+    os << ", drag on particles " << dragOnParticles_ << " N, fluid load " << totalLoad_
+       << " N, solid volume " << mappedSolidVolume() << " of " << particleVolume_ << " m^3"
+       << endl;
+}
+
+} // namespace demfoam

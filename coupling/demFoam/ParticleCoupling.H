@@ -1,0 +1,97 @@
+// The coupling layer between OpenFOAM's fluid and the DEM (unresolved CFD-DEM, model A): maps the
+// particles onto the cells (void fraction, momentum exchange coefficient Ksl and the particles'
+// mean velocity Us), then hands each particle the force the fluid puts on it. demCore sees only
+// dem::ParticleStore (positions, velocities, volumes, shapes out; fluid loads in).
+//
+// One exchange, as demFoam runs it:
+//   map(U)          particles at t^n -> cell weights w_pc, K_p = drag(eps_p, |U_p - v_p|),
+//                   eps, Ksl_c = sum_p w_pc K_p / V_c, Us_c = sum_p w_pc K_p v_p / (Ksl_c V_c)
+//   (fluid solves t^n -> t^n+1 with -Ksl U implicit, Ksl Us explicit)
+//   giveLoads(U, p) F_p = sum_c w_pc K_p (U_c - v_p) - rho V_p (grad p_p + g) [+ viscous],
+//                   held over the DEM steps to t^n+1
+// K_p, w_pc and v_p are the ones the fluid used, so the drag impulse the particles get is the
+// one the fluid loses, to round-off. In parallel every rank runs the same DEM; each maps the
+// particles onto its own cells, and per-particle sums are added across ranks, so all ranks give
+// every particle the same load (the DEM stays identical on every rank).
+#pragma once
+
+#include "DragLaw.hpp"
+#include "core/Types.hpp"
+
+#include "fvCFD.H"
+
+#include <memory>
+#include <vector>
+
+namespace dem {
+class Simulation;
+}
+
+namespace demfoam {
+
+class ParticleCoupling {
+  public:
+    /// dict: constant/couplingProperties; rho: fluid density, kg/m^3; g: gravity, m/s^2.
+    ParticleCoupling(const Foam::fvMesh& mesh, const Foam::dictionary& dict, dem::Simulation& sim,
+                     Foam::scalar rho, const Foam::vector& g);
+
+    /// Maps the particles as they are now; U: the fluid velocity their slip is taken against.
+    void map(const Foam::volVectorField& U, const Foam::volScalarField& nu);
+
+    /// The mapped fields (void fraction bounded below by alphaMin).
+    void setFields(Foam::volScalarField& voidfraction, Foam::volScalarField& Ksl,
+                   Foam::volVectorField& Us) const;
+
+    /// Gives every particle its fluid load from the fields just solved (and held since the last
+    /// map, over couplingInterval fluid steps: U is their time mean). nuEff: for the viscous
+    /// stress force.
+    void giveLoads(const Foam::volVectorField& U, const Foam::volScalarField& p,
+                   const Foam::volScalarField& nuEff);
+
+    /// Fluid steps between exchanges.
+    Foam::label interval() const { return interval_; }
+
+    /// One log line of the last exchange: particles, drag on them, the fluid's loss, volumes.
+    void report(Foam::Ostream& os) const;
+
+    /// The drag impulse rate the fluid lost in the last exchange, sum Ksl (U - Us) V rho-free
+    /// (N), from the cell fields: equal to dragOnParticles() (tests and the log check it).
+    Foam::vector fluidDragLoss(const Foam::volVectorField& U) const;
+    const Foam::vector& dragOnParticles() const { return dragOnParticles_; }
+    Foam::scalar mappedSolidVolume() const;
+    Foam::scalar particleVolume() const { return particleVolume_; }
+
+  private:
+    struct Share {
+        Foam::label cell;
+        Foam::scalar weight;
+    };
+    void smooth(Foam::scalarField& solid) const;
+
+    const Foam::fvMesh& mesh_;
+    dem::Simulation& sim_;
+    Foam::scalar rho_;
+    Foam::vector g_;
+    std::unique_ptr<DragLaw> drag_;
+    Foam::word model_;                 ///< centre | divided | smoothed
+    Foam::label samples_ = 3;          ///< lattice points across a particle (divided, smoothed)
+    Foam::scalar smoothingLength_ = 0; ///< smoothed: diffusion length, m
+    Foam::scalar alphaMin_ = 0.3;      ///< lower bound of the void fraction
+    bool pressureForce_ = true, viscousForce_ = false;
+    Foam::label interval_ = 1;
+
+    // the last map, per owned particle (index order of the store then)
+    std::vector<Foam::label> start_; ///< shares of particle i: [start_[i], start_[i + 1])
+    std::vector<Share> shares_;
+    std::vector<double> K_, volume_;
+    std::vector<dem::Vec3> v_;
+    std::vector<char> inMesh_; ///< some point of it lies in the mesh (on any rank)
+    Foam::scalarField solid_; ///< particle volume per cell, m^3 (before smoothing and bound)
+    Foam::scalarField KslV_;  ///< sum w K per cell, N s/m
+    Foam::vectorField KvV_;   ///< sum w K v per cell
+    Foam::label mapped_ = 0, lost_ = 0;
+    Foam::scalar particleVolume_ = 0;
+    Foam::vector dragOnParticles_ = Foam::Zero, totalLoad_ = Foam::Zero;
+};
+
+} // namespace demfoam

@@ -1,0 +1,59 @@
+#include "fluid/FluidCoupling.hpp"
+
+#include "core/Error.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dem {
+
+double particleVolume(const ParticleStore& p, std::size_t i) {
+    if (p.isSphere(i)) return 4.0 / 3.0 * kPi * std::pow(p.radius[i], 3);
+    return p.shapes[static_cast<std::size_t>(p.shape[i])].properties.volume;
+}
+
+std::size_t volumeSamplePoints(const ParticleStore& p, std::size_t i, int perAxis,
+                               std::vector<Vec3>& out) {
+    const std::size_t before = out.size();
+    const Superquadric* s =
+        p.isSphere(i) ? nullptr : &p.shapes[static_cast<std::size_t>(p.shape[i])].geometry;
+    const Vec3 half = s ? s->halfAxes : Vec3::Constant(p.radius[i]);
+    const Mat3 R = p.q[i].toRotationMatrix();
+    // cell-centred lattice: perAxis cells across the longest axis, as many of the same size
+    // across the others as fit
+    const double h = 2.0 * half.maxCoeff() / std::max(perAxis, 1);
+    int n[3];
+    for (int k = 0; k < 3; ++k)
+        n[k] = std::max(1, static_cast<int>(std::lround(2.0 * half[k] / h)));
+    for (int a = 0; a < n[0]; ++a)
+        for (int b = 0; b < n[1]; ++b)
+            for (int c = 0; c < n[2]; ++c) {
+                const Vec3 body((a + 0.5) / n[0] * 2.0 * half[0] - half[0],
+                                (b + 0.5) / n[1] * 2.0 * half[1] - half[1],
+                                (c + 0.5) / n[2] * 2.0 * half[2] - half[2]);
+                const bool inside =
+                    s ? s->insideFunction(body) <= 1.0 : body.squaredNorm() <= half[0] * half[0];
+                if (inside) out.push_back(p.x[i] + R * body);
+            }
+    if (out.size() == before) out.push_back(p.x[i]);
+    return out.size() - before;
+}
+
+void setFluidLoads(ParticleStore& p, const std::vector<Vec3>& force,
+                   const std::vector<Vec3>& torque) {
+    if (force.size() != p.nOwned() || torque.size() != p.nOwned())
+        throw RunError("setFluidLoads: " + std::to_string(force.size()) + " forces and " +
+                       std::to_string(torque.size()) + " torques for " +
+                       std::to_string(p.nOwned()) + " particles");
+    std::copy(force.begin(), force.end(), p.fluidForce.begin());
+    std::copy(torque.begin(), torque.end(), p.fluidTorque.begin());
+}
+
+Vec3 totalFluidForce(const ParticleStore& p) {
+    Vec3 f = Vec3::Zero();
+    for (std::size_t i = 0; i < p.nOwned(); ++i)
+        f += p.fluidForce[i];
+    return f;
+}
+
+} // namespace dem

@@ -1,0 +1,47 @@
+// A case's run, step by step: what demRun does in one call (runCase), opened up for drivers
+// that advance the DEM in pieces, such as the OpenFOAM coupling (N DEM steps per fluid step).
+// start() restarts or starts fresh and writes the first outputs; advanceTo(t) steps, writing
+// snapshots, restarts, function objects and log lines as they fall due; finish() writes the
+// last of them and the summary. Stopping on SIGINT/SIGTERM writes a restart first.
+#pragma once
+
+#include "io/Restart.hpp"
+#include "io/SnapshotWriter.hpp"
+#include "sim/Case.hpp"
+
+#include <chrono>
+#include <cstdint>
+#include <ostream>
+
+namespace dem {
+
+class CaseRun {
+  public:
+    CaseRun(Case& c, const RunOptions& opt);
+    void start();
+    /// Steps until the simulation time is within half a step of t. False if a stop signal
+    /// ended it (a restart and the outputs are written; stoppedBy() says which signal).
+    bool advanceTo(double t);
+    /// The end-of-run outputs, restart and summary; returns 0.
+    int finish();
+    int stoppedBy() const { return stoppedBy_; }
+    void saveRestart();
+
+  private:
+    Case& c;
+    Simulation& sim;
+    RunControl& rc;
+    RunOptions opt;
+    std::ostream& log;
+    SnapshotWriter snaps;
+    RestartExtras extras;
+    double overlapSum = 0.0, overlapSteps = 0.0, overlapMax = 0.0;
+    /// narrow-phase counts of pairs with a non-sphere, over the whole run (restarts included)
+    double shapeCount[5] = {0, 0, 0, 0, 0};
+    double eps = 0.0, nextSnap = 0.0, nextRestart = 0.0, nextLog = 0.0, t0 = 0.0;
+    std::chrono::steady_clock::time_point wall0, lastTerm;
+    std::uint64_t step0 = 0;
+    int stoppedBy_ = 0;
+};
+
+} // namespace dem
