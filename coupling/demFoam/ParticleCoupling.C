@@ -7,6 +7,7 @@
 #include "zeroGradientFvPatchFields.H"
 
 #include <stdexcept>
+#include <unordered_map>
 
 namespace demfoam {
 
@@ -33,12 +34,13 @@ ParticleCoupling::ParticleCoupling(const fvMesh& mesh, const dictionary& dict, d
     }
     model_ = dict.getOrDefault<word>("voidFraction", "divided");
     if (model_ != "centre" && model_ != "divided" && model_ != "smoothed")
-        FatalIOErrorInFunction(dict) << "voidFraction: expected one of centre, divided, smoothed; got '"
-                                     << model_ << "'" << exit(FatalIOError);
+        FatalIOErrorInFunction(dict)
+            << "voidFraction: expected one of centre, divided, smoothed; got '" << model_ << "'"
+            << exit(FatalIOError);
     samples_ = dict.getOrDefault<label>("samplesPerDiameter", 3);
     if (samples_ < 1)
-        FatalIOErrorInFunction(dict) << "samplesPerDiameter: expected >= 1, got " << samples_
-                                     << exit(FatalIOError);
+        FatalIOErrorInFunction(dict)
+            << "samplesPerDiameter: expected >= 1, got " << samples_ << exit(FatalIOError);
     if (model_ == "smoothed") {
         smoothingLength_ = dict.get<scalar>("smoothingLength");
         if (!(smoothingLength_ > 0))
@@ -47,8 +49,8 @@ ParticleCoupling::ParticleCoupling(const fvMesh& mesh, const dictionary& dict, d
     }
     alphaMin_ = dict.getOrDefault<scalar>("alphaMin", 0.3);
     if (!(alphaMin_ > 0 && alphaMin_ < 1))
-        FatalIOErrorInFunction(dict) << "alphaMin: expected 0 < alphaMin < 1, got " << alphaMin_
-                                     << exit(FatalIOError);
+        FatalIOErrorInFunction(dict)
+            << "alphaMin: expected 0 < alphaMin < 1, got " << alphaMin_ << exit(FatalIOError);
     pressureForce_ = dict.getOrDefault<bool>("pressureGradientForce", true);
     viscousForce_ = dict.getOrDefault<bool>("viscousForce", false);
     interval_ = dict.getOrDefault<label>("couplingInterval", 1);
@@ -74,6 +76,7 @@ void ParticleCoupling::map(const volVectorField& U, const volScalarField& nu) {
 
     // 1. the cells each particle's volume lies in, as this rank sees them
     std::vector<dem::Vec3> pts;
+    pts.reserve(model_ == "centre" ? n : n * samples_ * samples_ * samples_);
     List<scalar> found(n, 0.0);
     std::vector<label> cellOfPoint;
     std::vector<std::size_t> firstPoint(n + 1, 0);
@@ -88,8 +91,17 @@ void ParticleCoupling::map(const volVectorField& U, const volScalarField& nu) {
     }
     firstPoint[n] = pts.size();
     cellOfPoint.resize(pts.size());
-    for (std::size_t k = 0; k < pts.size(); ++k) {
-        cellOfPoint[k] = mesh_.findCell(toFoam(pts[k]));
+    // most points lie in the cell of their particle's centre, or next to it, and most centres
+    // in the cell they were in at the last map: search there before the whole mesh
+    std::unordered_map<dem::ParticleId, label> lastCell;
+    lastCell.swap(lastCell_);
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto it = lastCell.find(p.id[i]);
+        const label hint = it == lastCell.end() ? -1 : it->second;
+        const label c0 = locate(toFoam(p.x[i]), hint);
+        if (c0 >= 0) lastCell_.emplace(p.id[i], c0);
+        for (std::size_t k = firstPoint[i]; k < firstPoint[i + 1]; ++k)
+            cellOfPoint[k] = model_ == "centre" ? c0 : locate(toFoam(pts[k]), c0);
     }
     for (std::size_t i = 0; i < n; ++i)
         for (std::size_t k = firstPoint[i]; k < firstPoint[i + 1]; ++k)
@@ -109,17 +121,35 @@ void ParticleCoupling::map(const volVectorField& U, const volScalarField& nu) {
         particleVolume_ += volume_[i];
         if (found[i] == 0) continue;
         const scalar w = 1.0 / found[i];
+        // a sub-point stands for a small cube of the particle, of side h (the lattice spacing):
+        // the part of that cube beyond a face of its cell goes to the cell across, so the
+        // mapped volume moves continuously as a particle crosses a face instead of jumping
+        const double h = model_ == "centre" ? 0.0 : samplePitch(p, i);
         for (std::size_t k = firstPoint[i]; k < firstPoint[i + 1]; ++k) {
             const label c = cellOfPoint[k];
             if (c < 0) continue;
-            // several points of one particle in one cell: one share
-            if (!shares_.empty() && static_cast<label>(shares_.size()) > start_[i] &&
-                shares_.back().cell == c)
-                shares_.back().weight += w;
-            else
-                shares_.push_back({c, w});
-            solid_[c] += w * volume_[i];
+            scalar own = w;
+            if (h > 0) {
+                const point x = toFoam(pts[k]);
+                for (const label f : mesh_.cells()[c]) {
+                    const bool mine = mesh_.faceOwner()[f] == c;
+                    // a boundary face (wall, or another rank's cells): the cube stays here
+                    if (f >= mesh_.nInternalFaces()) continue;
+                    const vector nf =
+                        (mine ? 1.0 : -1.0) * mesh_.faceAreas()[f] / mag(mesh_.faceAreas()[f]);
+                    const scalar inside = (mesh_.faceCentres()[f] - x) & nf; // >= 0
+                    if (inside >= 0.5 * h) continue;
+                    const scalar beyond = w * min(0.5, max(0.0, 0.5 - inside / h));
+                    if (beyond <= 0) continue;
+                    const label other = mine ? mesh_.faceNeighbour()[f] : mesh_.faceOwner()[f];
+                    addShare(i, other, beyond);
+                    own -= beyond;
+                }
+            }
+            addShare(i, c, own);
         }
+        for (label s = start_[i]; s < static_cast<label>(shares_.size()); ++s)
+            solid_[shares_[s].cell] += shares_[s].weight * volume_[i];
     }
     start_[n] = static_cast<label>(shares_.size());
     inMesh_.assign(n, 0);
@@ -155,6 +185,7 @@ void ParticleCoupling::map(const volVectorField& U, const volScalarField& nu) {
     // 3. each particle's exchange coefficient, the same on every rank
     KslV_ = 0.0;
     KvV_ = Zero;
+    shortestRelaxation_ = GREAT;
     for (std::size_t i = 0; i < n; ++i) {
         if (found[i] == 0) continue;
         DragInput in;
@@ -164,6 +195,7 @@ void ParticleCoupling::map(const volVectorField& U, const volScalarField& nu) {
         in.rho = rho_;
         in.mu = rho_ * nuAt[i];
         K_[i] = drag_->coefficient(in);
+        if (K_[i] > 0) shortestRelaxation_ = std::min(shortestRelaxation_, p.mass[i] / K_[i]);
         for (label s = start_[i]; s < start_[i + 1]; ++s) {
             const Share& sh = shares_[s];
             KslV_[sh.cell] += sh.weight * K_[i];
@@ -172,12 +204,53 @@ void ParticleCoupling::map(const volVectorField& U, const volScalarField& nu) {
     }
 }
 
+void ParticleCoupling::checkRelaxation(scalar interval) {
+    // the drag is held over the interval: a particle that would reach the fluid's speed sooner
+    // overshoots it (forward Euler on m dv/dt = K (u - v): unstable beyond twice m/K)
+    if (interval <= shortestRelaxation_ || warnedRelaxation_) return;
+    warnedRelaxation_ = true;
+    WarningInFunction << "a particle's drag relaxation time m/K = " << shortestRelaxation_
+                      << " s is shorter than the coupling interval " << interval
+                      << " s (deltaT x couplingInterval): its drag, held over the interval, "
+                      << (interval > 2 * shortestRelaxation_ ? "is unstable" : "overshoots")
+                      << "; lower deltaT or couplingInterval (said once)" << endl;
+}
+
+void ParticleCoupling::addShare(std::size_t i, label cell, scalar w) {
+    // a particle has few cells: a linear search of its own shares keeps one per cell
+    for (label s = start_[i]; s < static_cast<label>(shares_.size()); ++s)
+        if (shares_[s].cell == cell) {
+            shares_[s].weight += w;
+            return;
+        }
+    shares_.push_back({cell, w});
+}
+
+double ParticleCoupling::samplePitch(const dem::ParticleStore& p, std::size_t i) const {
+    const double half =
+        p.isSphere(i) ? p.radius[i]
+                      : p.shapes[static_cast<std::size_t>(p.shape[i])].geometry.halfAxes.maxCoeff();
+    return 2.0 * half / double(samples_);
+}
+
+label ParticleCoupling::locate(const point& x, label hint) const {
+    // face planes: exact for the convex cells of block and hex-dominant meshes, and a tenth
+    // of the cost of the tet decomposition; the full search decides the rest
+    if (hint >= 0) {
+        if (mesh_.pointInCell(x, hint, polyMesh::FACE_PLANES)) return hint;
+        for (const label c : mesh_.cellCells()[hint])
+            if (mesh_.pointInCell(x, c, polyMesh::FACE_PLANES)) return c;
+    }
+    return mesh_.findCell(x);
+}
+
 void ParticleCoupling::smooth(scalarField& solid) const {
     // one implicit diffusion step, (1 - L^2 lap) s' = s with zero-gradient walls: conserves the
     // total solid volume and spreads a particle larger than its cell over a length L
     volScalarField s(IOobject("solidFractionSmoothing", mesh_.time().timeName(), mesh_,
                               IOobject::NO_READ, IOobject::NO_WRITE, false),
-                     mesh_, dimensionedScalar("zero", dimless, 0.0), zeroGradientFvPatchScalarField::typeName);
+                     mesh_, dimensionedScalar("zero", dimless, 0.0),
+                     zeroGradientFvPatchScalarField::typeName);
     s.primitiveFieldRef() = solid;
     s.correctBoundaryConditions();
     const dimensionedScalar L2("L2", dimArea, smoothingLength_ * smoothingLength_);
@@ -205,8 +278,10 @@ void ParticleCoupling::giveLoads(const volVectorField& U, const volScalarField& 
     const std::size_t n = ps.nOwned();
     if (n != K_.size())
         FatalErrorInFunction << "the DEM has " << label(n) << " particles, the last map "
-                             << label(K_.size()) << ": map before every exchange" << exit(FatalError);
-    const volVectorField gradP(fvc::grad(p));
+                             << label(K_.size()) << ": map before every exchange"
+                             << exit(FatalError);
+    // the pressure gradient from the face gradients, as the fluid's momentum takes it
+    const volVectorField gradP(fvc::reconstruct(fvc::snGrad(p) * mesh_.magSf()));
     tmp<volVectorField> viscous;
     if (viscousForce_) viscous = fvc::laplacian(nuEff, U);
     List<vector> force(n, Zero);
@@ -233,7 +308,13 @@ void ParticleCoupling::giveLoads(const volVectorField& U, const volScalarField& 
     std::vector<dem::Vec3> F(n), T(n, dem::Vec3::Zero());
     dragOnParticles_ = Zero;
     totalLoad_ = Zero;
+    meanSlip_ = Zero;
+    label withDrag = 0;
     for (std::size_t i = 0; i < n; ++i) {
+        if (K_[i] > 0) {
+            meanSlip_ += drag[i] / K_[i];
+            ++withDrag;
+        }
         vector f = force[i];
         // buoyancy: p carries no hydrostatic part, so the weight of displaced fluid is explicit
         if (pressureForce_ && inMesh_[i]) f -= rho_ * volume_[i] * g_;
@@ -241,7 +322,16 @@ void ParticleCoupling::giveLoads(const volVectorField& U, const volScalarField& 
         dragOnParticles_ += drag[i];
         totalLoad_ += f;
     }
+    if (withDrag) meanSlip_ /= scalar(withDrag);
     dem::setFluidLoads(ps, F, T);
+}
+
+void ParticleCoupling::writeLine(Ostream& os, const volVectorField& U) const {
+    const vector loss = fluidDragLoss(U);
+    os << mesh_.time().value() << token::SPACE << mapped_;
+    for (const vector* v : {&dragOnParticles_, &loss, &meanSlip_})
+        os << token::SPACE << v->x() << token::SPACE << v->y() << token::SPACE << v->z();
+    os << token::SPACE << mappedSolidVolume() << token::SPACE << particleVolume_ << nl;
 }
 
 vector ParticleCoupling::fluidDragLoss(const volVectorField& U) const {
@@ -259,8 +349,7 @@ void ParticleCoupling::report(Ostream& os) const {
     os << "Coupling: " << mapped_ << " particles mapped";
     if (lost_) os << " (" << lost_ << " outside the mesh)";
     os << ", drag on particles " << dragOnParticles_ << " N, fluid load " << totalLoad_
-       << " N, solid volume " << mappedSolidVolume() << " of " << particleVolume_ << " m^3"
-       << endl;
+       << " N, solid volume " << mappedSolidVolume() << " of " << particleVolume_ << " m^3" << endl;
 }
 
 } // namespace demfoam

@@ -21,11 +21,13 @@
 #include "fvCFD.H"
 
 #include <memory>
+#include <unordered_map>
 #include <vector>
 
 namespace dem {
 class Simulation;
-}
+struct ParticleStore;
+} // namespace dem
 
 namespace demfoam {
 
@@ -48,11 +50,23 @@ class ParticleCoupling {
     void giveLoads(const Foam::volVectorField& U, const Foam::volScalarField& p,
                    const Foam::volScalarField& nuEff);
 
+    /// Warns (once) when a particle's drag relaxation time m/K is shorter than the coupling
+    /// interval (s), over which its drag is held.
+    void checkRelaxation(Foam::scalar interval);
+
     /// Fluid steps between exchanges.
     Foam::label interval() const { return interval_; }
 
     /// One log line of the last exchange: particles, drag on them, the fluid's loss, volumes.
     void report(Foam::Ostream& os) const;
+
+    /// One line of postProcessing/coupling/<time>/coupling.dat (columns: kCouplingColumns).
+    void writeLine(Foam::Ostream& os, const Foam::volVectorField& U) const;
+    static constexpr const char* kCouplingColumns =
+        "time particles dragX dragY dragZ fluidLossX fluidLossY fluidLossZ slipX slipY slipZ "
+        "solidVolume particleVolume";
+    /// Mean slip U_p - v_p of the particles at the last exchange (the drag's), m/s.
+    const Foam::vector& meanSlip() const { return meanSlip_; }
 
     /// The drag impulse rate the fluid lost in the last exchange, sum Ksl (U - Us) V rho-free
     /// (N), from the cell fields: equal to dragOnParticles() (tests and the log check it).
@@ -67,6 +81,13 @@ class ParticleCoupling {
         Foam::scalar weight;
     };
     void smooth(Foam::scalarField& solid) const;
+    /// Adds weight w of particle i's volume to cell (merging with its share there).
+    void addShare(std::size_t i, Foam::label cell, Foam::scalar w);
+    /// Spacing of particle i's sample lattice (FluidCoupling.hpp: volumeSamplePoints).
+    double samplePitch(const dem::ParticleStore& p, std::size_t i) const;
+    /// The cell holding x (-1: none on this rank), searched from `hint` and its neighbours
+    /// first.
+    Foam::label locate(const Foam::point& x, Foam::label hint) const;
 
     const Foam::fvMesh& mesh_;
     dem::Simulation& sim_;
@@ -85,13 +106,17 @@ class ParticleCoupling {
     std::vector<Share> shares_;
     std::vector<double> K_, volume_;
     std::vector<dem::Vec3> v_;
-    std::vector<char> inMesh_; ///< some point of it lies in the mesh (on any rank)
+    std::vector<char> inMesh_;
+    std::unordered_map<dem::ParticleId, Foam::label>
+        lastCell_; ///< centre's cell, by id ///< some point of it lies in the mesh (on any rank)
     Foam::scalarField solid_; ///< particle volume per cell, m^3 (before smoothing and bound)
     Foam::scalarField KslV_;  ///< sum w K per cell, N s/m
     Foam::vectorField KvV_;   ///< sum w K v per cell
     Foam::label mapped_ = 0, lost_ = 0;
+    Foam::scalar shortestRelaxation_ = Foam::GREAT;
+    bool warnedRelaxation_ = false;
     Foam::scalar particleVolume_ = 0;
-    Foam::vector dragOnParticles_ = Foam::Zero, totalLoad_ = Foam::Zero;
+    Foam::vector dragOnParticles_ = Foam::Zero, totalLoad_ = Foam::Zero, meanSlip_ = Foam::Zero;
 };
 
 } // namespace demfoam

@@ -19,5 +19,6 @@ UEqn.relax();
 
 if (pimple.momentumPredictor())
 {
+    // -eps grad p from the face gradients, as the pressure correction takes it (pEqn.H)
     solve(UEqn == -voidfraction*fvc::grad(p));
 }

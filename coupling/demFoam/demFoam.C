@@ -100,6 +100,7 @@ int main(int argc, char* argv[])
         vector(sim.gravity.x(), sim.gravity.y(), sim.gravity.z())
     );
     coupling.map(U, laminarTransport.nu()());
+    coupling.checkRelaxation(coupling.interval()*runTime.deltaTValue());
     coupling.setFields(voidfractionNext, Ksl, Us);
     if (!opt.restart)
     {
@@ -111,6 +112,16 @@ int main(int argc, char* argv[])
     Info<< "DEM: " << label(sim.particles.size()) << " particles, dt " << sim.dt
         << " s, " << runTime.deltaTValue()/sim.dt << " DEM steps per fluid step" << nl;
     coupling.report(Info);
+
+    // postProcessing/coupling/<startTime>/coupling.dat, rank 0
+    autoPtr<OFstream> couplingDat;
+    if (Pstream::master())
+    {
+        const fileName dir = runTime.globalPath()/"postProcessing"/"coupling"/runTime.timeName();
+        mkDir(dir);
+        couplingDat.reset(new OFstream(dir/"coupling.dat"));
+        couplingDat() << "# " << demfoam::ParticleCoupling::kCouplingColumns << nl;
+    }
 
     volVectorField Umean("Umean", U*0.0); // U over the fluid steps since the last exchange
     label stepsSinceExchange = 0;
@@ -146,6 +157,11 @@ int main(int argc, char* argv[])
             const vector loss = coupling.fluidDragLoss(Umean);
             Info<< "Momentum exchange: particles gain " << coupling.dragOnParticles()
                 << " N, fluid loses " << loss << " N" << endl;
+            if (couplingDat.valid())
+            {
+                coupling.writeLine(couplingDat(), Umean);
+                couplingDat().flush();
+            }
             Umean *= 0.0;
             stepsSinceExchange = 0;
 
@@ -166,6 +182,7 @@ int main(int argc, char* argv[])
                 return 128 + demRun.stoppedBy();
             }
             coupling.map(U, laminarTransport.nu()());
+            coupling.checkRelaxation(coupling.interval()*runTime.deltaTValue());
             coupling.setFields(voidfractionNext, Ksl, Us);
             coupling.report(Info);
         }

@@ -1,11 +1,21 @@
 // Pressure correction with the fluid fraction in continuity, d(eps)/dt + div(eps U) = 0, and
 // in the momentum's pressure term: U = HbyA - rAU eps grad p, so the flux of eps U carries
-// eps_f^2 rAU_f.
+// eps_f (eps rAU)_f.
 volScalarField rAU(1.0/UEqn.A());
 const surfaceScalarField epsf(fvc::interpolate(voidfraction));
 const surfaceScalarField rAUepsf("rAUepsf", epsf*fvc::interpolate(voidfraction*rAU));
 volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
-surfaceScalarField phiHbyA("phiHbyA", epsf*fvc::flux(HbyA));
+// The old-time part of H (eps_o U_o / dt) enters the flux through the face flux it really had,
+// phi_o, not through interpolated cell values (the time-derivative flux correction, in the
+// form OpenFOAM's compressible solvers use with rho: here eps): without it an odd-even pattern
+// of the cell velocities, invisible to interpolated fluxes, is never damped, and the drag,
+// which takes the cell velocity, inherits it.
+surfaceScalarField phiHbyA
+(
+    "phiHbyA",
+    epsf*fvc::flux(HbyA)
+  + fvc::interpolate(voidfraction*rAU)*fvc::ddtCorr(voidfraction, U, phi)
+);
 
 if (p.needReference())
 {
@@ -43,5 +53,8 @@ while (pimple.correctNonOrthogonal())
 
 p.relax();
 
+// the cell velocity from the face pressure fluxes (not the cell-centre gradient): at the sharp
+// eps jumps of a bed's surface a centred gradient decouples neighbouring cells, and the drag,
+// which takes the cell velocity, is then wrong there
 U = HbyA - rAU*voidfraction*fvc::grad(p);
 U.correctBoundaryConditions();

@@ -2,6 +2,7 @@
 
 #include "core/Error.hpp"
 #include "functions/HeapAngle.hpp"
+#include "functions/TrackParticles.hpp"
 #include "functions/WallForces.hpp"
 #include "functions/WallStresses.hpp"
 #include "io/AtomicFile.hpp"
@@ -82,6 +83,10 @@ const std::vector<std::pair<std::string, FunctionObjectFactory>>& functionObject
                          const Dict& d) { return std::make_unique<HeapAngleFunction>(n, d); }},
         {"wallForces", [](const std::string& n,
                           const Dict& d) { return std::make_unique<WallForcesFunction>(n, d); }},
+        {"trackParticles",
+         [](const std::string& n, const Dict& d) {
+             return std::make_unique<TrackParticlesFunction>(n, d);
+         }},
         {"wallStresses",
          [](const std::string& n, const Dict& d) {
              return std::make_unique<WallStressesFunction>(n, d);

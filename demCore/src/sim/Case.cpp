@@ -614,19 +614,6 @@ std::unique_ptr<Case> loadCase(const fs::path& caseDir) {
         meanR += r;
     if (!sim.particles.radius.empty()) meanR /= static_cast<double>(sim.particles.radius.size());
     readWalls(root, sim, meanR, caseDir);
-    // the mesh contact handles spheres; superquadrics against meshes are not done yet
-    const bool anyMesh = std::any_of(sim.walls.begin(), sim.walls.end(),
-                                     [](const auto& w) { return w->kind() == "mesh"; });
-    const bool shapedInlet =
-        std::any_of(sim.exchanges.begin(), sim.exchanges.end(), [](const auto& e) {
-            const auto* in = dynamic_cast<const Inlet*>(e.get());
-            return in && !in->spec().shapes.spheres();
-        });
-    if (anyMesh && (!sim.particles.shapes.empty() || shapedInlet))
-        throw CaseError(c->file.string() +
-                        ": walls: triangle-mesh walls (mesh, mill, hopper, screenDeck) take " +
-                        "spherical particles only so far, and this case has or feeds " +
-                        "superquadrics; use plane, box or cylinder walls with superquadrics");
     readInteractions(root, sim);
     checkInteractionsComplete(root, sim);
 

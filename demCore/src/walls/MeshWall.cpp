@@ -1,5 +1,7 @@
 #include "walls/MeshWall.hpp"
 
+#include "contact/ShapeTriangleContact.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -27,6 +29,25 @@ int MeshWall::touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out,
     const double r = p.radius[i];
     // the particle's centre in the mesh's reference frame
     const Vec3 c = motion_.origin + rotation_.transpose() * (p.x[i] - centre_);
+    if (!p.isSphere(i) && !(margin > 0.0)) {
+        // the true shape (a candidate search judges it by its bounding sphere, below)
+        ContactBody body;
+        body.x = c;
+        body.rotation = rotation_.transpose() * p.q[i].toRotationMatrix();
+        body.shape = &p.shapes[static_cast<std::size_t>(p.shape[i])].geometry;
+        body.radius = r;
+        MeshShapeTouch touch[kMaxTouches];
+        const int n = shapeMeshContacts(mesh_, body, touch, kMaxTouches);
+        for (int k = 0; k < n; ++k)
+            out[k] = {static_cast<std::uint32_t>(i),
+                      touch[k].feature,
+                      Vec3(rotation_ * touch[k].normal),
+                      touch[k].overlap,
+                      p.equivalentRadius(i),
+                      placed(touch[k].point),
+                      touch[k].triangle};
+        return n;
+    }
     MeshPoint near[kMaxTouches];
     const int n = mesh_.nearestPoints(c, r + margin, near, kMaxTouches);
     int m = 0;

@@ -5,7 +5,9 @@
 //
 // Contacts are the local minima of the distance from a sphere's centre to the surface
 // (walls/TriangleMesh.hpp): one per face, edge or vertex touched, never two for one touch of a
-// shared edge, and a contact's history follows it from triangle to triangle.
+// shared edge, and a contact's history follows it from triangle to triangle. A superquadric
+// touches each face, edge or vertex it presses into along that feature's least penetration
+// (contact/ShapeTriangleContact.hpp), with the same guarantees.
 #pragma once
 
 #include "walls/TriangleMesh.hpp"
@@ -22,8 +24,8 @@ class MeshWall final : public Wall {
     /// against the mesh every step would cost more than the whole contact sweep.
     double surfaceSpeedBound() const override;
     bool historyFollowsSurface() const override { return true; }
-    /// Spheres only for now (superquadrics are judged by their bounding sphere when margin > 0,
-    /// the candidate search; the case reader refuses superquadrics with mesh walls).
+    /// Spheres by their distance to the surface; superquadrics by their true shape, except in
+    /// a candidate search (margin > 0), which judges them by their bounding sphere.
     int touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out,
                   double margin) const override;
 

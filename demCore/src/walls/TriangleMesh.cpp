@@ -115,6 +115,42 @@ TriangleMesh::TriangleMesh(const std::vector<Triangle>& soup) {
         vertexNb_[fill[static_cast<std::size_t>(e.v0)]++] = e.v1;
         vertexNb_[fill[static_cast<std::size_t>(e.v1)]++] = e.v0;
     }
+    // inward directions of the triangles' edges, and the flat edges and vertices
+    inward_.resize(tri_.size());
+    for (std::size_t t = 0; t < tri_.size(); ++t)
+        for (int k = 0; k < 3; ++k) {
+            const Vec3 along = vertex_[tri_[t][(k + 1) % 3]] - vertex_[tri_[t][k]];
+            const Vec3 w = normal_[t].cross(along);
+            inward_[t][k] =
+                isDegenerate(t) || !(w.norm() > 0.0) ? Vec3::Zero() : Vec3(w.normalized());
+        }
+    flatEdge_.assign(edge_.size(), 0);
+    for (std::size_t e = 0; e < edge_.size(); ++e) {
+        // exactly two usable triangles whose inward directions are opposite to within the angle
+        Vec3 w[2];
+        int n = 0;
+        for (std::uint32_t k = 0; k < edge_[e].nTri; ++k) {
+            const auto t = static_cast<std::size_t>(edgeTri_[edge_[e].firstTri + k]);
+            if (isDegenerate(t)) continue;
+            if (n == 2) {
+                n = 3;
+                break;
+            }
+            for (int m = 0; m < 3; ++m)
+                if (triEdge_[t][m] == static_cast<std::int32_t>(e)) w[n] = inward_[t][m];
+            ++n;
+        }
+        flatEdge_[e] = n == 2 && w[0].dot(w[1]) < 0.0 && w[0].cross(w[1]).norm() <= kFlatAngle;
+    }
+    flatVertex_.assign(vertex_.size(), 1);
+    std::vector<char> hasEdge(vertex_.size(), 0);
+    for (std::size_t e = 0; e < edge_.size(); ++e)
+        for (const std::int32_t v : {edge_[e].v0, edge_[e].v1}) {
+            hasEdge[static_cast<std::size_t>(v)] = 1;
+            if (!flatEdge_[e]) flatVertex_[static_cast<std::size_t>(v)] = 0;
+        }
+    for (std::size_t v = 0; v < vertex_.size(); ++v)
+        flatVertex_[v] = flatVertex_[v] && hasEdge[v];
     buildGrid();
 }
 
@@ -253,9 +289,10 @@ bool TriangleMesh::inNormalCone(std::int32_t feature, const Vec3& p, const Vec3&
     return true;
 }
 
-int TriangleMesh::nearestPoints(const Vec3& c, double reach, MeshPoint* out, int maxOut) const {
+void TriangleMesh::gather(const Vec3& c, double reach, std::vector<std::int32_t>& cand) const {
+    cand.clear();
     for (int k = 0; k < 3; ++k)
-        if (c[k] + reach < lo_[k] || c[k] - reach > hi_[k]) return 0;
+        if (c[k] + reach < lo_[k] || c[k] - reach > hi_[k]) return;
     std::array<int, 3> i0, i1;
     for (int k = 0; k < 3; ++k) {
         i0[k] = std::clamp(static_cast<int>(std::floor((c[k] - reach - lo_[k]) / cell_)), 0,
@@ -263,15 +300,12 @@ int TriangleMesh::nearestPoints(const Vec3& c, double reach, MeshPoint* out, int
         i1[k] = std::clamp(static_cast<int>(std::floor((c[k] + reach - lo_[k]) / cell_)), 0,
                            dims_[k] - 1);
     }
-    // candidate triangles, each once: a triangle spanning several cells is met more than once,
-    // so each query stamps what it has seen (per thread; the stamp is unique per query, so one
-    // array serves every mesh)
+    // a triangle spanning several cells is met more than once, so each query stamps what it has
+    // seen (per thread; the stamp is unique per query, so one array serves every mesh)
     thread_local std::vector<std::uint64_t> seen;
     thread_local std::uint64_t query = 0;
-    thread_local std::vector<std::int32_t> cand;
     if (seen.size() < tri_.size()) seen.resize(tri_.size(), 0);
     ++query;
-    cand.clear();
     for (int z = i0[2]; z <= i1[2]; ++z)
         for (int y = i0[1]; y <= i1[1]; ++y)
             for (int x = i0[0]; x <= i1[0]; ++x) {
@@ -284,6 +318,26 @@ int TriangleMesh::nearestPoints(const Vec3& c, double reach, MeshPoint* out, int
                     cand.push_back(t);
                 }
             }
+}
+
+void TriangleMesh::trianglesNear(const Vec3& c, double reach,
+                                 std::vector<std::int32_t>& out) const {
+    gather(c, reach, out);
+    const double reach2 = reach * reach;
+    out.erase(std::remove_if(out.begin(), out.end(),
+                             [&](std::int32_t t) {
+                                 const auto& v = tri_[static_cast<std::size_t>(t)];
+                                 const TriangleNearest q = nearestOnTriangle(
+                                     c, vertex_[v[0]], vertex_[v[1]], vertex_[v[2]]);
+                                 return !((c - q.p).squaredNorm() < reach2);
+                             }),
+              out.end());
+}
+
+int TriangleMesh::nearestPoints(const Vec3& c, double reach, MeshPoint* out, int maxOut) const {
+    // candidate triangles, each once
+    thread_local std::vector<std::int32_t> cand;
+    gather(c, reach, cand);
 
     thread_local std::vector<MeshPoint> found;
     found.clear();

@@ -12,6 +12,11 @@
 // one contact wherever it is, and nothing jumps as it rolls across an edge. On a concave fold (a
 // lifter's foot) the two faces are separate minima and both count; on a convex one (a lifter's
 // top edge) the edge is the single contact between the faces' regions.
+//
+// Shaped particles (contact/ShapeTriangleContact.hpp) need the triangles within reach and the
+// topology itself: each triangle's edges with their inward directions, the triangles of each edge,
+// the neighbours of each vertex, and which edges and vertices are flat (their triangles lie in one
+// plane to within kFlatAngle: such a feature is no contact of its own, its faces are).
 #pragma once
 
 #include "walls/StlFile.hpp"
@@ -66,6 +71,46 @@ class TriangleMesh {
     /// feature, nearest first; writes at most maxOut into out and returns how many.
     int nearestPoints(const Vec3& c, double reach, MeshPoint* out, int maxOut) const;
 
+    /// The triangles whose nearest point to c is closer than reach, each once, in no particular
+    /// order (degenerate ones never). Replaces the contents of out.
+    void trianglesNear(const Vec3& c, double reach, std::vector<std::int32_t>& out) const;
+
+    // ---- topology (for the contact of shaped particles) ----
+
+    /// Angle (rad) below which two triangles sharing an edge count as one plane: an edge whose
+    /// two triangles fold by less, and a vertex all of whose edges are such, are flat. Well above
+    /// the round-off of double-precision vertices, and above the 1e-6 to 1e-5 that single-precision
+    /// STL coordinates give small triangles of a flat part.
+    static constexpr double kFlatAngle = 1e-5;
+
+    /// A run of indices (the triangles of an edge, the neighbours of a vertex).
+    struct IndexRange {
+        const std::int32_t* first;
+        const std::int32_t* last;
+        const std::int32_t* begin() const { return first; }
+        const std::int32_t* end() const { return last; }
+        std::size_t size() const { return static_cast<std::size_t>(last - first); }
+    };
+
+    bool degenerate(std::size_t t) const { return isDegenerate(t); }
+    /// The edge from vertex k to vertex k + 1 of triangle t.
+    std::int32_t triangleEdge(std::size_t t, int k) const { return triEdge_[t][k]; }
+    /// Unit vector in triangle t's plane, square to its edge k, pointing into t (zero for a
+    /// degenerate triangle).
+    const Vec3& inwardNormal(std::size_t t, int k) const { return inward_[t][k]; }
+    std::int32_t edgeVertex(std::size_t e, int end) const {
+        return end == 0 ? edge_[e].v0 : edge_[e].v1;
+    }
+    IndexRange edgeTriangles(std::size_t e) const {
+        const std::int32_t* f = edgeTri_.data() + edge_[e].firstTri;
+        return {f, f + edge_[e].nTri};
+    }
+    IndexRange vertexNeighbours(std::size_t v) const {
+        return {vertexNb_.data() + vertexNbStart_[v], vertexNb_.data() + vertexNbStart_[v + 1]};
+    }
+    bool flatEdge(std::size_t e) const { return flatEdge_[e] != 0; }
+    bool flatVertex(std::size_t v) const { return flatVertex_[v] != 0; }
+
   private:
     struct Edge {
         std::int32_t v0, v1;
@@ -75,6 +120,8 @@ class TriangleMesh {
     /// Is the nearest point p of feature f a local minimum seen from c?
     bool inNormalCone(std::int32_t feature, const Vec3& p, const Vec3& c) const;
     void buildGrid();
+    /// The triangles in the grid cells the box [c - reach, c + reach] covers, each once.
+    void gather(const Vec3& c, double reach, std::vector<std::int32_t>& cand) const;
 
     std::vector<Vec3> vertex_;
     std::vector<std::array<std::int32_t, 3>> tri_;
@@ -85,6 +132,8 @@ class TriangleMesh {
     std::vector<std::int32_t> edgeTri_;
     std::vector<std::uint32_t> vertexNbStart_; ///< CSR of each vertex's neighbour vertices
     std::vector<std::int32_t> vertexNb_;
+    std::vector<std::array<Vec3, 3>> inward_; ///< inwardNormal()
+    std::vector<char> flatEdge_, flatVertex_;
     double degenerateArea_ = 0.0;
     // grid of triangles by bounding box
     Vec3 lo_, hi_;

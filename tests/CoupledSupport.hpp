@@ -1,0 +1,95 @@
+// Helpers of the coupled tests (label `coupled`): copy an OpenFOAM case, edit its files, run
+// OpenFOAM's tools and demFoam in it, read postProcessing columns. Without demFoam (OpenFOAM
+// or its headers missing) the tests skip, saying why.
+#pragma once
+
+#include "TestSupport.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace demtest {
+
+#ifdef DEM_FOAM_EXE
+#define DEM_REQUIRE_DEMFOAM() (void)0
+#else
+#define DEM_REQUIRE_DEMFOAM()                                                                      \
+    GTEST_SKIP() << "demFoam was not built: " << DEM_OPENFOAM_REASON                               \
+                 << " (Alltest installs OpenFOAM and prepares its headers)"
+#define DEM_FOAM_EXE "demFoam-not-built"
+#endif
+
+/// Copies the case `tutorials/<name>` (its inputs: 0/, constant/, system/, dem.yaml and the
+/// other top-level files, not outputs) into a fresh directory.
+inline std::filesystem::path copyCase(const std::string& name, const std::string& tag) {
+    namespace fs = std::filesystem;
+    const fs::path src = fs::path(DEM_SOURCE_DIR) / "tutorials" / name;
+    const fs::path dir = freshDir("coupled_" + tag);
+    for (const auto& e : fs::directory_iterator(src)) {
+        const std::string n = e.path().filename().string();
+        if (n == "0" || n == "constant" || n == "system")
+            fs::copy(e.path(), dir / n, fs::copy_options::recursive);
+        else if (e.is_regular_file() && n.rfind("log", 0) != 0)
+            fs::copy_file(e.path(), dir / n);
+    }
+    fs::remove_all(dir / "constant" / "polyMesh");
+    return dir;
+}
+
+/// Replaces the first `from` in file f by `to`; false if it is not there.
+inline bool editFile(const std::filesystem::path& f, const std::string& from,
+                     const std::string& to) {
+    std::string text = readText(f);
+    const auto at = text.find(from);
+    if (at == std::string::npos) return false;
+    text.replace(at, from.size(), to);
+    std::ofstream(f) << text;
+    return true;
+}
+
+/// Runs `command` in dir with OpenFOAM's environment, output to dir/<log>; exit status.
+inline int runIn(const std::filesystem::path& dir, const std::string& command,
+                 const std::string& log) {
+    return shell("cd " + shellQuote(dir.string()) +
+                 " && WM_PROJECT_DIR=" + shellQuote(DEM_OPENFOAM_PROJECT_DIR) + " " + command +
+                 " > " + shellQuote(log) + " 2>&1");
+}
+
+/// blockMesh, then demFoam; a failure fails the calling test with the log's tail.
+inline bool meshAndRun(const std::filesystem::path& dir) {
+    if (runIn(dir, "blockMesh", "log.blockMesh") != 0) {
+        ADD_FAILURE() << "blockMesh failed:\n" << readText(dir / "log.blockMesh");
+        return false;
+    }
+    if (runIn(dir, shellQuote(DEM_FOAM_EXE), "log.demFoam") != 0) {
+        const std::string log = readText(dir / "log.demFoam");
+        ADD_FAILURE() << "demFoam failed:\n"
+                      << log.substr(log.size() > 4000 ? log.size() - 4000 : 0);
+        return false;
+    }
+    return true;
+}
+
+/// The numeric rows of a whitespace-column file ('#' lines skipped).
+inline std::vector<std::vector<double>> readRows(const std::filesystem::path& f) {
+    std::vector<std::vector<double>> rows;
+    std::ifstream in(f);
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream s(line);
+        std::vector<double> r;
+        double v;
+        while (s >> v)
+            r.push_back(v);
+        if (!r.empty()) rows.push_back(r);
+    }
+    return rows;
+}
+
+} // namespace demtest

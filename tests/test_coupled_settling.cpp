@@ -1,0 +1,77 @@
+// ctest-label: coupled
+// A single sphere settling in a quiescent liquid column (tutorials/coupled/settlingSphere),
+// run by demFoam at particle Reynolds numbers from 0.1 to about 500: its terminal velocity
+// relative to the fluid it sees is Schiller-Naumann's within 3 %; the drag impulse it gains
+// is the one the fluid loses, to round-off, at every exchange; its volume is mapped whole.
+#include "CoupledSupport.hpp"
+
+#include "DragLaw.hpp"
+
+#include <cmath>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// Terminal velocity of a sphere (d, rho_p) in a fluid (rho, mu) under Schiller-Naumann drag:
+/// (rho_p - rho) g pi d^3 / 6 = pi/8 d^2 rho Cd(Re) v^2, solved by bisection.
+double terminalVelocity(double d, double rhoP, double rho, double mu, double g) {
+    const double weight = (rhoP - rho) * g * M_PI / 6.0 * d * d * d;
+    double lo = 0.0, hi = 10.0;
+    for (int k = 0; k < 200; ++k) {
+        const double v = 0.5 * (lo + hi);
+        const double Re = rho * v * d / mu;
+        const double drag = M_PI / 8.0 * d * d * rho * demfoam::schillerNaumannCd(Re) * v * v;
+        (drag > weight ? hi : lo) = v;
+    }
+    return 0.5 * (lo + hi);
+}
+
+} // namespace
+
+TEST(CoupledSettling, TerminalVelocityFollowsSchillerNaumannFromRe01To500) {
+    DEM_REQUIRE_DEMFOAM();
+    const double d = 0.002, rhoP = 2500.0, rho = 1000.0, g = 9.81;
+    // kinematic viscosities giving Re ~ 0.1, 27 and 540
+    for (const double nu : {2.5e-4, 1e-5, 1e-6}) {
+        const double vt = terminalVelocity(d, rhoP, rho, rho * nu, g);
+        const double Re = vt * d / nu;
+        const fs::path dir = demtest::copyCase("coupled/settlingSphere", "settling");
+        ASSERT_TRUE(demtest::editFile(dir / "constant/transportProperties",
+                                      "nu              1e-05;",
+                                      "nu              " + std::to_string(nu) + ";"));
+        ASSERT_TRUE(demtest::meshAndRun(dir));
+        const auto coupling = demtest::readRows(dir / "postProcessing/coupling/0/coupling.dat");
+        const auto track = demtest::readRows(dir / "postProcessing/sphere/0/particle_0.dat");
+        ASSERT_GT(coupling.size(), 100u);
+        ASSERT_GT(track.size(), 100u);
+
+        // every exchange: the fluid loses what the sphere gains, and the sphere's volume is
+        // mapped whole
+        for (const auto& r : coupling) {
+            ASSERT_EQ(r.size(), 13u);
+            const double gain = std::hypot(r[2], r[3], r[4]);
+            for (int k = 0; k < 3; ++k)
+                ASSERT_NEAR(r[5 + k], r[2 + k], 1e-12 * gain + 1e-300) << "t " << r[0];
+            ASSERT_NEAR(r[11], r[12], 1e-12 * r[12]) << "t " << r[0];
+        }
+        // terminal: the slip the drag sees, averaged over the last tenth of the run
+        double slip = 0.0;
+        const std::size_t from = coupling.size() * 9 / 10;
+        for (std::size_t k = from; k < coupling.size(); ++k)
+            slip += coupling[k][10];
+        slip /= double(coupling.size() - from);
+        EXPECT_NEAR(slip, vt, 0.03 * vt) << "Re " << Re << ", nu " << nu;
+        // the sphere's own speed: above the slip by the fluid it drags along in its cell, a
+        // fraction of about d / cell size at small Re (docs/models/coupling.md)
+        const double v = -track.back()[6];
+        EXPECT_GT(v, 0.97 * vt) << "Re " << Re;
+        EXPECT_LT(v, 1.3 * vt) << "Re " << Re;
+        if (Re > 20) {
+            EXPECT_NEAR(v, vt, 0.03 * vt) << "Re " << Re;
+        }
+        std::printf("Re %.3g: Schiller-Naumann %.6g m/s, slip %.6g (%+.2f %%), sphere %.6g m/s "
+                    "(%+.2f %%)\n",
+                    Re, vt, slip, 100 * (slip / vt - 1), v, 100 * (v / vt - 1));
+    }
+}
