@@ -93,3 +93,30 @@ inline std::vector<std::vector<double>> readRows(const std::filesystem::path& f)
 }
 
 } // namespace demtest
+
+namespace demtest {
+
+/// The internal field of an OpenFOAM ASCII volScalarField file (uniform or nonuniform List).
+inline std::vector<double> readScalarField(const std::filesystem::path& f, std::size_t nCells) {
+    const std::string s = readText(f);
+    const auto k = s.find("internalField");
+    if (k == std::string::npos) return {};
+    std::istringstream in(s.substr(k + 13));
+    std::string kind;
+    in >> kind;
+    if (kind == "uniform") {
+        double v;
+        in >> v;
+        return std::vector<double>(nCells, v);
+    }
+    std::string type;
+    std::size_t n = 0;
+    char paren;
+    in >> type >> n >> paren;
+    std::vector<double> out(n);
+    for (double& v : out)
+        in >> v;
+    return out;
+}
+
+} // namespace demtest

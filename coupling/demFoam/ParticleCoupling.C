@@ -326,12 +326,15 @@ void ParticleCoupling::giveLoads(const volVectorField& U, const volScalarField& 
     dem::setFluidLoads(ps, F, T);
 }
 
-void ParticleCoupling::writeLine(Ostream& os, const volVectorField& U) const {
+void ParticleCoupling::writeLine(Ostream* os, const volVectorField& U) const {
+    // the sums are collective: every rank takes part, rank 0 writes
     const vector loss = fluidDragLoss(U);
-    os << mesh_.time().value() << token::SPACE << mapped_;
+    const scalar solid = mappedSolidVolume();
+    if (!os) return;
+    *os << mesh_.time().value() << token::SPACE << mapped_;
     for (const vector* v : {&dragOnParticles_, &loss, &meanSlip_})
-        os << token::SPACE << v->x() << token::SPACE << v->y() << token::SPACE << v->z();
-    os << token::SPACE << mappedSolidVolume() << token::SPACE << particleVolume_ << nl;
+        *os << token::SPACE << v->x() << token::SPACE << v->y() << token::SPACE << v->z();
+    *os << token::SPACE << solid << token::SPACE << particleVolume_ << nl;
 }
 
 vector ParticleCoupling::fluidDragLoss(const volVectorField& U) const {
@@ -346,10 +349,11 @@ scalar ParticleCoupling::mappedSolidVolume() const {
 }
 
 void ParticleCoupling::report(Ostream& os) const {
+    const scalar solid = mappedSolidVolume(); // collective
     os << "Coupling: " << mapped_ << " particles mapped";
     if (lost_) os << " (" << lost_ << " outside the mesh)";
     os << ", drag on particles " << dragOnParticles_ << " N, fluid load " << totalLoad_
-       << " N, solid volume " << mappedSolidVolume() << " of " << particleVolume_ << " m^3" << endl;
+       << " N, solid volume " << solid << " of " << particleVolume_ << " m^3" << endl;
 }
 
 } // namespace demfoam

@@ -60,8 +60,9 @@ class ParticleCoupling {
     /// One log line of the last exchange: particles, drag on them, the fluid's loss, volumes.
     void report(Foam::Ostream& os) const;
 
-    /// One line of postProcessing/coupling/<time>/coupling.dat (columns: kCouplingColumns).
-    void writeLine(Foam::Ostream& os, const Foam::volVectorField& U) const;
+    /// One line of postProcessing/coupling/<time>/coupling.dat (columns: kCouplingColumns),
+    /// to os where it is given (rank 0); every rank must call it (its sums are collective).
+    void writeLine(Foam::Ostream* os, const Foam::volVectorField& U) const;
     static constexpr const char* kCouplingColumns =
         "time particles dragX dragY dragZ fluidLossX fluidLossY fluidLossZ slipX slipY slipZ "
         "solidVolume particleVolume";

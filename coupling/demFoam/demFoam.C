@@ -157,9 +157,9 @@ int main(int argc, char* argv[])
             const vector loss = coupling.fluidDragLoss(Umean);
             Info<< "Momentum exchange: particles gain " << coupling.dragOnParticles()
                 << " N, fluid loses " << loss << " N" << endl;
+            coupling.writeLine(couplingDat.valid() ? couplingDat.get() : nullptr, Umean);
             if (couplingDat.valid())
             {
-                coupling.writeLine(couplingDat(), Umean);
                 couplingDat().flush();
             }
             Umean *= 0.0;
