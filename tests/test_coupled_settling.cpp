@@ -75,3 +75,41 @@ TEST(CoupledSettling, TerminalVelocityFollowsSchillerNaumannFromRe01To500) {
                     Re, vt, slip, 100 * (slip / vt - 1), v, 100 * (v / vt - 1));
     }
 }
+
+TEST(CoupledSettling, StoppedRunRestartsFromTheLatestTime) {
+    // a run stopped at 0.2 s and continued to 0.4 s (startFrom latestTime: fluid fields and the
+    // DEM restart written together) ends where the run straight to 0.4 s does, to the precision
+    // of the written fields (ASCII, 10 digits)
+    DEM_REQUIRE_DEMFOAM();
+    const fs::path straight = demtest::copyCase("coupled/settlingSphere", "restart_straight");
+    ASSERT_TRUE(demtest::editFile(straight / "system/controlDict", "endTime         0.6;",
+                                  "endTime         0.4;"));
+    ASSERT_TRUE(demtest::meshAndRun(straight));
+    const fs::path split = demtest::copyCase("coupled/settlingSphere", "restart_split");
+    ASSERT_TRUE(demtest::editFile(split / "system/controlDict", "endTime         0.6;",
+                                  "endTime         0.2;"));
+    ASSERT_TRUE(demtest::meshAndRun(split));
+    ASSERT_TRUE(demtest::editFile(split / "system/controlDict", "endTime         0.2;",
+                                  "endTime         0.4;"));
+    ASSERT_EQ(demtest::runIn(split, demtest::shellQuote(DEM_FOAM_EXE), "log.demFoam2"), 0)
+        << demtest::readText(split / "log.demFoam2");
+    EXPECT_NE(demtest::readText(split / "log.demFoam2").find("Restarted from"), std::string::npos);
+    // the continued run's records start a new time directory (the DEM's restart time, within
+    // half a DEM step of 0.2 s)
+    fs::path continued;
+    for (const auto& e : fs::directory_iterator(split / "postProcessing/sphere"))
+        if (e.path().filename() != "0") continued = e.path();
+    ASSERT_FALSE(continued.empty()) << "no records after the restart";
+    EXPECT_NEAR(std::stod(continued.filename().string()), 0.2, 1e-4);
+    const auto straightRows =
+        demtest::readRows(straight / "postProcessing/sphere/0/particle_0.dat");
+    const auto splitRows = demtest::readRows(continued / "particle_0.dat");
+    ASSERT_FALSE(straightRows.empty());
+    ASSERT_FALSE(splitRows.empty());
+    const auto& a = straightRows.back();
+    const auto& b = splitRows.back();
+    ASSERT_NEAR(a[0], 0.4, 1e-4);
+    ASSERT_NEAR(b[0], a[0], 1e-9);
+    EXPECT_NEAR(b[3], a[3], 1e-7) << "height";
+    EXPECT_NEAR(b[6], a[6], 1e-6 * std::abs(a[6])) << "settling speed";
+}

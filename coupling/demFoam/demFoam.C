@@ -27,6 +27,7 @@ Description
 #include "core/Error.hpp"
 #include "sim/CaseRun.hpp"
 
+#include <cstdlib>
 #include <memory>
 
 int main(int argc, char* argv[])
@@ -76,6 +77,8 @@ int main(int argc, char* argv[])
             std::filesystem::create_directories(demCase->dir);
         }
     }
+    // Ctrl-C or SIGTERM: finish the DEM's steps to the fluid's time, then write both there
+    opt.stopOnSignal = false;
     dem::installStopHandlers();
     dem::CaseRun demRun(*demCase, opt);
     try
@@ -165,21 +168,13 @@ int main(int argc, char* argv[])
             Umean *= 0.0;
             stepsSinceExchange = 0;
 
-            bool go = true;
             try
             {
-                go = demRun.advanceTo(runTime.value());
+                demRun.advanceTo(runTime.value());
             }
             catch (const std::exception& e)
             {
                 FatalErrorInFunction << e.what() << exit(FatalError);
-            }
-            if (!go)
-            {
-                runTime.writeNow();
-                Info<< "Stopped by signal " << demRun.stoppedBy() << " at time "
-                    << runTime.timeName() << ": fluid and DEM written" << endl;
-                return 128 + demRun.stoppedBy();
             }
             coupling.map(U, laminarTransport.nu()());
             coupling.checkRelaxation(coupling.interval()*runTime.deltaTValue());
@@ -187,6 +182,21 @@ int main(int argc, char* argv[])
             coupling.report(Info);
         }
 
+        // a stop signal on any rank stops all of them, at this time
+        label signal = dem::stopSignal();
+        reduce(signal, maxOp<label>());
+        if (signal && stepsSinceExchange == 0)
+        {
+            demRun.saveRestart();
+            runTime.writeNow();
+            demRun.finish();
+            Info<< "Stopped by signal " << signal << " at time " << runTime.timeName()
+                << ": fluid and DEM written; continue with demFoam (startFrom latestTime)"
+                << endl;
+            couplingDat.clear();
+            // OpenFOAM's exit path reports success whatever main returns: say it ourselves
+            std::exit(128 + signal);
+        }
         if (runTime.writeTime())
         {
             demRun.saveRestart(); // the DEM restarts from every time the fluid writes

@@ -40,6 +40,10 @@ struct RunOptions {
     int threads = 0;       ///< 0: OpenMP default
     bool terminal = false; ///< progress line with ETA instead of periodic plain lines
     bool quiet = false;
+    /// Stop at the next step when SIGINT/SIGTERM arrived (demRun). A driver that must stop at a
+    /// time of its own (the coupled solver, at a fluid step) turns this off and asks
+    /// stopSignal() itself.
+    bool stopOnSignal = true;
 };
 
 /// Runs a loaded case to its end time (or until SIGINT/SIGTERM, after writing a restart).

@@ -183,7 +183,7 @@ bool CaseRun::advanceTo(double tEnd) {
             std::fflush(stdout);
             lastTerm = now;
         }
-        if (const int sig = stopSignal()) {
+        if (const int sig = opt.stopOnSignal ? stopSignal() : 0) {
             saveRestart();
             snaps.write(sim.particles, t, sim.stepCount());
             for (auto& f : rc.functions)
