@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -24,21 +25,98 @@ namespace demtest {
 #define DEM_FOAM_EXE "demFoam-not-built"
 #endif
 
-/// Copies the case `tutorials/<name>` (its inputs: 0/, constant/, system/, dem.yaml and the
-/// other top-level files, not outputs) into a fresh directory.
-inline std::filesystem::path copyCase(const std::string& name, const std::string& tag) {
+/// Copies the case `<DEM_SOURCE_DIR>/<path>` (its inputs: 0/, constant/, system/, bed/,
+/// dem.yaml and the other top-level files, not outputs) into a fresh directory.
+inline std::filesystem::path copyCaseAt(const std::string& path, const std::string& tag) {
     namespace fs = std::filesystem;
-    const fs::path src = fs::path(DEM_SOURCE_DIR) / "tutorials" / name;
+    const fs::path src = fs::path(DEM_SOURCE_DIR) / path;
     const fs::path dir = freshDir("coupled_" + tag);
     for (const auto& e : fs::directory_iterator(src)) {
         const std::string n = e.path().filename().string();
-        if (n == "0" || n == "constant" || n == "system")
+        if (n == "0" || n == "constant" || n == "system" || n == "bed")
             fs::copy(e.path(), dir / n, fs::copy_options::recursive);
         else if (e.is_regular_file() && n.rfind("log", 0) != 0)
             fs::copy_file(e.path(), dir / n);
     }
     fs::remove_all(dir / "constant" / "polyMesh");
+    fs::remove_all(dir / "bed" / "particles");
+    fs::remove_all(dir / "bed" / "restart");
     return dir;
+}
+
+/// The case `tutorials/<name>` in a fresh directory (copyCaseAt).
+inline std::filesystem::path copyCase(const std::string& name, const std::string& tag) {
+    return copyCaseAt("tutorials/" + name, tag);
+}
+
+/// Packs a case's bed dry (demRun on its bed/ case) and writes it as the coupled run's particle
+/// file constant/bed.txt (tools/snapshotToParticles); false, with a test failure, if either fails.
+inline bool packBed(const std::filesystem::path& dir) {
+    if (shell(shellQuote(DEM_RUN_EXE) + " " + shellQuote((dir / "bed").string()) + " -quiet > " +
+              shellQuote((dir / "log.bed").string()) + " 2>&1") != 0) {
+        ADD_FAILURE() << "packing the bed failed:\n" << readText(dir / "log.bed");
+        return false;
+    }
+    if (shell("/usr/bin/python3 " +
+              shellQuote(std::string(DEM_SOURCE_DIR) + "/tools/snapshotToParticles") + " " +
+              shellQuote((dir / "bed").string()) + " " +
+              shellQuote((dir / "constant/bed.txt").string()) + " > " +
+              shellQuote((dir / "log.convert").string()) + " 2>&1") != 0) {
+        ADD_FAILURE() << "snapshotToParticles failed:\n" << readText(dir / "log.convert");
+        return false;
+    }
+    return true;
+}
+
+/// Mean of column `col` of `rows` over from < time < to; n set to the rows taken.
+inline double windowMean(const std::vector<std::vector<double>>& rows, std::size_t col, double from,
+                         double to) {
+    double s = 0.0;
+    int n = 0;
+    for (const auto& r : rows)
+        if (r[0] > from && r[0] < to && r.size() > col) s += r[col], ++n;
+    return n > 0 ? s / n : std::nan("");
+}
+
+/// The internal field of an OpenFOAM ASCII volScalarField file (uniform or nonuniform List).
+inline std::vector<double> readScalarField(const std::filesystem::path& f, std::size_t nCells) {
+    const std::string s = readText(f);
+    const auto k = s.find("internalField");
+    if (k == std::string::npos) return {};
+    std::istringstream in(s.substr(k + 13));
+    std::string kind;
+    in >> kind;
+    if (kind == "uniform") {
+        double v;
+        in >> v;
+        return std::vector<double>(nCells, v);
+    }
+    std::string type;
+    std::size_t n = 0;
+    char paren;
+    in >> type >> n >> paren;
+    std::vector<double> out(n);
+    for (double& v : out)
+        in >> v;
+    return out;
+}
+
+/// Mean void fraction of the 16-cell layers [first, last) of a 4 x 4 x N block mesh.
+inline double layerVoidFraction(const std::filesystem::path& file, std::size_t nCells,
+                                std::size_t first, std::size_t last) {
+    const auto eps = readScalarField(file, nCells);
+    if (eps.size() != nCells) return std::nan("");
+    double e = 0.0;
+    for (std::size_t c = first * 16; c < last * 16; ++c)
+        e += eps[c];
+    return e / double((last - first) * 16);
+}
+
+/// Ergun (1952): pressure gradient of a fixed bed, Pa/m.
+inline double ergunGradient(double eps, double d, double Us, double rho, double mu) {
+    const double phi = 1.0 - eps;
+    return 150.0 * mu * phi * phi * Us / (eps * eps * eps * d * d) +
+           1.75 * rho * phi * Us * Us / (eps * eps * eps * d);
 }
 
 /// Replaces the first `from` in file f by `to`; false if it is not there.
@@ -90,33 +168,6 @@ inline std::vector<std::vector<double>> readRows(const std::filesystem::path& f)
         if (!r.empty()) rows.push_back(r);
     }
     return rows;
-}
-
-} // namespace demtest
-
-namespace demtest {
-
-/// The internal field of an OpenFOAM ASCII volScalarField file (uniform or nonuniform List).
-inline std::vector<double> readScalarField(const std::filesystem::path& f, std::size_t nCells) {
-    const std::string s = readText(f);
-    const auto k = s.find("internalField");
-    if (k == std::string::npos) return {};
-    std::istringstream in(s.substr(k + 13));
-    std::string kind;
-    in >> kind;
-    if (kind == "uniform") {
-        double v;
-        in >> v;
-        return std::vector<double>(nCells, v);
-    }
-    std::string type;
-    std::size_t n = 0;
-    char paren;
-    in >> type >> n >> paren;
-    std::vector<double> out(n);
-    for (double& v : out)
-        in >> v;
-    return out;
 }
 
 } // namespace demtest

@@ -13,17 +13,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// Ergun (1952): pressure gradient of a fixed bed, Pa/m.
-double ergun(double eps, double d, double Us, double rho, double mu) {
-    const double phi = 1.0 - eps;
-    return 150.0 * mu * phi * phi * Us / (eps * eps * eps * d * d) +
-           1.75 * rho * phi * Us * Us / (eps * eps * eps * d);
-}
-
-} // namespace
-
-namespace {
-
 struct Window {
     double Us, from, to;
     const char* time;
@@ -31,24 +20,10 @@ struct Window {
 const Window kWindows[3] = {
     {1e-3, 0.10, 0.15, "0.15"}, {1e-2, 0.20, 0.25, "0.25"}, {4e-2, 0.30, 0.35, "0.35"}};
 
-/// The case in a fresh directory with its bed packed dry (demRun bed/ and snapshotToParticles).
+/// The case in a fresh directory with its bed packed dry.
 fs::path preparedCase(const std::string& tag) {
     const fs::path dir = demtest::copyCase("coupled/ErgunBed", tag);
-    fs::copy(fs::path(DEM_SOURCE_DIR) / "tutorials/coupled/ErgunBed/bed", dir / "bed",
-             fs::copy_options::recursive);
-    EXPECT_EQ(demtest::shell(demtest::shellQuote(DEM_RUN_EXE) + " " +
-                             demtest::shellQuote((dir / "bed").string()) + " -quiet > " +
-                             demtest::shellQuote((dir / "log.bed").string()) + " 2>&1"),
-              0)
-        << demtest::readText(dir / "log.bed");
-    EXPECT_EQ(demtest::shell(
-                  "/usr/bin/python3 " +
-                  demtest::shellQuote(std::string(DEM_SOURCE_DIR) + "/tools/snapshotToParticles") +
-                  " " + demtest::shellQuote((dir / "bed").string()) + " " +
-                  demtest::shellQuote((dir / "constant/bed.txt").string()) + " > " +
-                  demtest::shellQuote((dir / "log.convert").string()) + " 2>&1"),
-              0)
-        << demtest::readText(dir / "log.convert");
+    demtest::packBed(dir);
     return dir;
 }
 
@@ -58,11 +33,11 @@ std::vector<double> bedGradients(const fs::path& dir) {
     EXPECT_GT(probes.size(), 600u);
     std::vector<double> out;
     for (const Window& w : kWindows) {
-        double dp = 0.0;
-        int n = 0;
-        for (const auto& r : probes)
-            if (r[0] > w.from && r[0] < w.to) dp += r[2] - r[1], ++n;
-        out.push_back(n > 0 ? 1000.0 * dp / n / 0.015 : 0.0); // kinematic -> Pa, over 15 mm
+        // kinematic -> Pa, over 15 mm
+        out.push_back(1000.0 *
+                      (demtest::windowMean(probes, 2, w.from, w.to) -
+                       demtest::windowMean(probes, 1, w.from, w.to)) /
+                      0.015);
     }
     return out;
 }
@@ -78,15 +53,10 @@ TEST(CoupledErgun, FixedBedPressureGradientFollowsErgunSerialAndParallel) {
     for (int k = 0; k < 3; ++k) {
         const Window& w = kWindows[k];
         // the bed's void fraction between the probes: layers 6 to 9 of 5 mm cells, 16 a layer
-        const auto eps = demtest::readScalarField(dir / w.time / "voidfraction", 480);
-        ASSERT_EQ(eps.size(), 480u) << w.time;
-        double e = 0.0;
-        for (std::size_t c = 6 * 16; c < 10 * 16; ++c)
-            e += eps[c];
-        e /= 64.0;
+        const double e = demtest::layerVoidFraction(dir / w.time / "voidfraction", 480, 6, 10);
         EXPECT_GT(e, 0.38);
         EXPECT_LT(e, 0.5) << "the bed is where the probes are";
-        const double expected = ergun(e, d, w.Us, rho, mu);
+        const double expected = demtest::ergunGradient(e, d, w.Us, rho, mu);
         EXPECT_NEAR(serial[k], expected, 0.05 * expected) << "Us " << w.Us << " m/s, eps " << e;
         std::printf("Us %.3g m/s (Re %.3g): bed gradient %.1f Pa/m, Ergun at eps %.4f %.1f Pa/m "
                     "(%+.2f %%)\n",

@@ -1,0 +1,48 @@
+#!/bin/bash
+# Peer benchmark: OpenFOAM's DPMFoam on its own "Goldschmidt" tutorial (24,750 parcels of 2.5 mm,
+# 5400 cells, collisions resolved) against demFoam on the same bed (tutorials/coupled/
+# fluidisedBed: same grains, mesh, air, Young's modulus, fluid step 2e-5 s, and the DEM at
+# DPMFoam's 12 collision sub-steps, 1.667e-6 s), both for SIM simulated seconds from the same
+# start, in the same run. Prints wall seconds per simulated second and the ratio.
+#
+#   bench/run_goldschmidt_compare.sh [SIM=0.005]      (DEMFOAM=build/coupling/demFoam)
+set -eo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+sim=${1:-0.005}
+demfoam=${DEMFOAM:-$root/build/coupling/demFoam}
+src=/usr/share/doc/openfoam-examples/examples/lagrangian/DPMFoam/Goldschmidt
+[ -d "$src" ] || { echo "needs Debian's openfoam-examples ($src)"; exit 1; }
+[ -x "$demfoam" ] || { echo "no demFoam at $demfoam"; exit 1; }
+export WM_PROJECT_DIR=/usr/share/openfoam
+work=$(mktemp -d /tmp/goldschmidt.XXXX)
+
+# DPMFoam, its tutorial as shipped but for the end time
+cp -r "$src" "$work/dpm"
+cd "$work/dpm"
+gunzip -f constant/kinematicCloudPositions.gz
+sed -i "s/^endTime .*/endTime         $sim;/; s/^writeInterval .*/writeInterval   $sim;/" system/controlDict
+blockMesh > log.blockMesh 2>&1
+t0=$(date +%s.%N)
+DPMFoam > log.DPMFoam 2>&1
+t1=$(date +%s.%N)
+dpm=$(echo "($t1 - $t0) / $sim" | bc -l)
+
+# demFoam, the same bed and steps
+cp -r "$root/tutorials/coupled/fluidisedBed" "$work/dem"
+cd "$work/dem"
+rm -rf postProcessing particles restart constant/polyMesh 0.* [1-9]*
+bash makeGrains.sh constant/grains.txt > /dev/null
+sed -i "s/^endTime .*/endTime         $sim;/; s/^writeInterval .*/writeInterval   $sim;/; s/^deltaT .*/deltaT          2e-5;/" system/controlDict
+sed -i "s/^  stepsPerCollision: 15/  timeStep: 1.6666667e-6   # DPMFoam's 12 collision sub-steps of 2e-5 s/" dem.yaml
+sed -i "s/particles: {interval: 0.01}/particles: {interval: 1}/" dem.yaml
+blockMesh > log.blockMesh 2>&1
+t0=$(date +%s.%N)
+"$demfoam" > log.demFoam 2>&1
+t1=$(date +%s.%N)
+dem=$(echo "($t1 - $t0) / $sim" | bc -l)
+
+printf "Goldschmidt bed, %s s simulated (%s)\n" "$sim" "$(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
+printf "  DPMFoam  %10.0f s per simulated second\n" "$dpm"
+printf "  demFoam  %10.0f s per simulated second (%s)\n" "$dem" "$(grep -m1 '^Particles' log.demFoam | xargs)"
+printf "  ratio    %10.1f x\n" "$(echo "$dpm / $dem" | bc -l)"
+echo "  runs in $work"
