@@ -238,8 +238,13 @@ label ParticleCoupling::locate(const point& x, label hint) const {
     // of the cost of the tet decomposition; the full search decides the rest
     if (hint >= 0) {
         if (mesh_.pointInCell(x, hint, polyMesh::FACE_PLANES)) return hint;
-        for (const label c : mesh_.cellCells()[hint])
+        const labelList& ring = mesh_.cellCells()[hint];
+        for (const label c : ring)
             if (mesh_.pointInCell(x, c, polyMesh::FACE_PLANES)) return c;
+        // across an edge or a corner of the hint: the neighbours' neighbours
+        for (const label n : ring)
+            for (const label c : mesh_.cellCells()[n])
+                if (c != hint && mesh_.pointInCell(x, c, polyMesh::FACE_PLANES)) return c;
     }
     return mesh_.findCell(x);
 }
