@@ -461,3 +461,46 @@ TEST(ChuteAndTerrain, GeneratedSurfacesFaceTheFlow) {
         EXPECT_NE(std::string(e.what()).find("bad.txt:2"), std::string::npos) << e.what();
     }
 }
+
+TEST(TriangleMesh, ShallowConcaveFoldIsOneSurfaceDeepCornerTwo) {
+    // A valley of two faces meeting at x = 0: flat for x < 0, rising at `fold` for x > 0. A
+    // sphere centred at distance r - delta from the surface (its nearer face) overlaps it by
+    // delta: on a shallow, faceted fold that is one contact of depth delta wherever it is
+    // (as on the smooth surface the facets stand for), never two of about delta each near the
+    // fold; in a deep corner it is a contact with each face.
+    const double r = 0.005, delta = 1e-5;
+    for (const double foldDeg : {3.75, 10.0, 90.0}) {
+        const double fold = foldDeg * kPi / 180.0;
+        const Vec3 up(-std::sin(fold), 0.0, std::cos(fold)); // the rising face's normal
+        auto rise = [&](double x) { return Vec3(x * std::cos(fold), 0.0, x * std::sin(fold)); };
+        std::vector<Triangle> soup;
+        const Vec3 y(0, 0.05, 0);
+        const Vec3 a0(-0.05, 0, 0), a1(0, 0, 0), b1 = rise(0.05);
+        soup.push_back({Vec3(a0 - y), Vec3(a1 - y), Vec3(a1 + y)});
+        soup.push_back({Vec3(a0 - y), Vec3(a1 + y), Vec3(a0 + y)});
+        soup.push_back({Vec3(a1 - y), Vec3(b1 - y), Vec3(b1 + y)});
+        soup.push_back({Vec3(a1 - y), Vec3(b1 + y), Vec3(a1 + y)});
+        const TriangleMesh mesh(soup);
+        const double h = r - delta;
+        // right over the fold, as far from both faces
+        const Vec3 nA = Vec3::UnitZ();
+        const Vec3 mid = h * (nA + up) / (1.0 + nA.dot(up)) + Vec3(0, 0.0013, 0);
+        MeshPoint near[4];
+        const int nMid = mesh.nearestPoints(mid, r, near, 4);
+        if (foldDeg > 20.0) {
+            EXPECT_EQ(nMid, 2) << "a deep corner touches both faces";
+            continue;
+        }
+        EXPECT_EQ(nMid, 1) << foldDeg << " deg, over the fold";
+        for (int k = 0; k <= 400; ++k) {
+            const double x = -0.006 + 0.012 * k / 400.0;
+            // the lowest centre at x that is h from both faces
+            const double zA = h;
+            const double zB = (h - x * up.x()) / up.z(); // (c - 0).up = h
+            const Vec3 c(x, 0.0013, std::max(zA, zB));
+            const int n = mesh.nearestPoints(c, r, near, 4);
+            ASSERT_EQ(n, 1) << foldDeg << " deg, x " << x;
+            EXPECT_NEAR(r - near[0].distance, delta, 1e-12) << foldDeg << " deg, x " << x;
+        }
+    }
+}

@@ -16,6 +16,12 @@ namespace {
 /// lets through twice is merged.
 constexpr double kConeSlack = 1e-10;
 constexpr double kSamePoint = 1e-9;
+// Faces of a concave fold shallower than this (between their normals) are one smooth surface
+// faceted, as a mill shell's or a curved liner's are: a particle touching both gets one
+// contact, the deeper one. (Each face as its own contact doubled the force for ~0.3 mm of
+// travel as a ball slid across a 3.75 deg fold of a mill shell.) Deeper folds, such as a
+// lifter's foot or a box's inside corner, give a contact per face, as they should.
+const double kShallowFoldCos = std::cos(20.0 * 3.14159265358979323846 / 180.0);
 
 /// Nearest point of triangle (a, b, c) to q, with the feature it lies on: kind 0 the face
 /// interior, 1 edge k (from vertex k to k + 1), 2 vertex k. Regions by the signs of the
@@ -334,6 +340,21 @@ void TriangleMesh::trianglesNear(const Vec3& c, double reach,
               out.end());
 }
 
+bool TriangleMesh::shallowFold(std::int32_t a, std::int32_t b, const Vec3& c) const {
+    const auto& ta = tri_[static_cast<std::size_t>(a)];
+    const auto& tb = tri_[static_cast<std::size_t>(b)];
+    bool shared = false;
+    for (const std::int32_t va : ta)
+        for (const std::int32_t vb : tb)
+            shared |= va == vb;
+    if (!shared) return false;
+    // both normals turned towards c (the side the particle is on)
+    Vec3 na = normal_[static_cast<std::size_t>(a)], nb = normal_[static_cast<std::size_t>(b)];
+    if ((c - vertex_[ta[0]]).dot(na) < 0.0) na = -na;
+    if ((c - vertex_[tb[0]]).dot(nb) < 0.0) nb = -nb;
+    return na.dot(nb) >= kShallowFoldCos;
+}
+
 int TriangleMesh::nearestPoints(const Vec3& c, double reach, MeshPoint* out, int maxOut) const {
     // candidate triangles, each once
     thread_local std::vector<std::int32_t> cand;
@@ -362,12 +383,17 @@ int TriangleMesh::nearestPoints(const Vec3& c, double reach, MeshPoint* out, int
         return std::tie(a.distance, a.feature) < std::tie(b.distance, b.feature);
     });
     // two features can meet at one point only on a boundary of their regions (a centre right
-    // over an edge, in round-off): one contact there, the nearer feature's
+    // over an edge, in round-off): one contact there, the nearer feature's. And two faces of a
+    // shallow concave fold (they share a vertex, normals towards c within 20 deg) are one
+    // faceted surface: the nearer face's contact only.
     int n = 0;
     for (const MeshPoint& f : found) {
         bool same = false;
-        for (int k = 0; k < n && !same; ++k)
+        for (int k = 0; k < n && !same; ++k) {
             same = (out[k].point - f.point).squaredNorm() <= kSamePoint * kSamePoint * reach2;
+            if (!same && f.feature < nT && out[k].feature < nT)
+                same = shallowFold(out[k].feature, f.feature, c);
+        }
         if (same) continue;
         if (n == maxOut) break;
         out[n++] = f;

@@ -117,6 +117,9 @@ class TriangleMesh {
         std::uint32_t firstTri, nTri; ///< into edgeTri_
     };
     bool isDegenerate(std::size_t t) const { return area_[t] <= degenerateArea_; }
+    /// Are faces a and b two faces of a shallow concave fold seen from c (a shared vertex,
+    /// normals towards c within 20 deg)?
+    bool shallowFold(std::int32_t a, std::int32_t b, const Vec3& c) const;
     /// Is the nearest point p of feature f a local minimum seen from c?
     bool inNormalCone(std::int32_t feature, const Vec3& p, const Vec3& c) const;
     void buildGrid();
