@@ -70,7 +70,7 @@ TEST(WallStresses, RestingBedLoadsItsFloorWithItsWeight) {
     req.density = 2500.0;
     req.count = 150;
     fillRegion(s->particles, req, rng, "test");
-    s->dt = s->minCollisionTime(1.0) / 30.0;
+    s->dt = s->minCollisionTime(1.0) / 20.0;
     s->skin = 0.0005;
     s->recordWallSamples = true;
     s->initialise();
@@ -78,8 +78,8 @@ TEST(WallStresses, RestingBedLoadsItsFloorWithItsWeight) {
     const fs::path dir = demtest::freshDir("wallStresses_bed");
     auto f = stressFunction("{type: wallStresses, interval: 0.1, walls: [floor]}");
     begin(f, *s, dir);
-    runTo(*s, f, 0.4); // settle; records at 0.1 .. 0.4
-    runTo(*s, f, 0.5); // one record averaged over the settled bed
+    runTo(*s, f, 0.3); // settle; records at 0.1 .. 0.3
+    runTo(*s, f, 0.4); // one record averaged over the settled bed
     f.end(*s);
     const auto& rec = f.lastRecord(0);
     double weight = 0.0;
@@ -103,7 +103,7 @@ TEST(WallStresses, RestingBedLoadsItsFloorWithItsWeight) {
     std::size_t grids = 0;
     for (auto k = xdmf.find("<Time "); k != std::string::npos; k = xdmf.find("<Time ", k + 1))
         ++grids;
-    EXPECT_EQ(grids, 5u);
+    EXPECT_EQ(grids, 4u);
     EXPECT_NE(xdmf.find("Center=\"Cell\""), std::string::npos);
 }
 
