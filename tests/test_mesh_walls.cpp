@@ -502,5 +502,30 @@ TEST(TriangleMesh, ShallowConcaveFoldIsOneSurfaceDeepCornerTwo) {
             ASSERT_EQ(n, 1) << foldDeg << " deg, x " << x;
             EXPECT_NEAR(r - near[0].distance, delta, 1e-12) << foldDeg << " deg, x " << x;
         }
+        // a superquadric across the fold likewise: lowered until its deepest touch is delta,
+        // one touch wherever it is
+        const MeshWall wall("valley", 1, Motion{}, mesh);
+        ParticleStore p;
+        Superquadric sq;
+        sq.halfAxes = Vec3(0.004, 0.003, 0.0025);
+        sq.n1 = sq.n2 = 4.0;
+        p.addSuperquadric(0, 0, sq, 2500.0, Vec3::Zero(),
+                          Quat(Eigen::AngleAxisd(0.3, Vec3(1, 2, 3).normalized())));
+        for (int k = 0; k <= 100; ++k) {
+            const double x = -0.006 + 0.012 * k / 100.0;
+            double lo = 0.001, hi = 0.01; // overlap falls as the body rises
+            WallTouch t[Wall::kMaxTouches];
+            for (int it = 0; it < 80; ++it) {
+                p.x[0] = Vec3(x, 0.0013, 0.5 * (lo + hi));
+                const int n = wall.touchesOf(p, 0, t, 0.0);
+                double deepest = 0.0;
+                for (int j = 0; j < n; ++j)
+                    deepest = std::max(deepest, t[j].overlap);
+                (deepest > delta ? lo : hi) = 0.5 * (lo + hi);
+            }
+            p.x[0] = Vec3(x, 0.0013, hi);
+            EXPECT_EQ(wall.touchesOf(p, 0, t, 0.0), 1)
+                << "superquadric, " << foldDeg << " deg, x " << x;
+        }
     }
 }

@@ -37,7 +37,19 @@ int MeshWall::touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out,
         body.shape = &p.shapes[static_cast<std::size_t>(p.shape[i])].geometry;
         body.radius = r;
         MeshShapeTouch touch[kMaxTouches];
-        const int n = shapeMeshContacts(mesh_, body, touch, kMaxTouches);
+        int n = shapeMeshContacts(mesh_, body, touch, kMaxTouches);
+        // faces of a shallow concave fold are one surface: the deepest touch of them only (the
+        // touches come deepest first)
+        const auto nT = static_cast<std::int32_t>(mesh_.nTriangles());
+        int kept = 0;
+        for (int k = 0; k < n; ++k) {
+            bool merged = false;
+            for (int j = 0; j < kept && !merged; ++j)
+                merged = touch[k].feature < nT && touch[j].feature < nT &&
+                         mesh_.shallowFold(touch[j].feature, touch[k].feature, c);
+            if (!merged) touch[kept++] = touch[k];
+        }
+        n = kept;
         for (int k = 0; k < n; ++k)
             out[k] = {static_cast<std::uint32_t>(i),
                       touch[k].feature,

@@ -67,6 +67,11 @@ class TriangleMesh {
 
     MeshReport check() const;
 
+    /// Are triangles a and b two faces of a shallow concave fold seen from c (a shared vertex,
+    /// normals turned towards c within 20 deg)? Such faces are one faceted surface: a particle
+    /// touching both gets one contact, the deeper.
+    bool shallowFold(std::int32_t a, std::int32_t b, const Vec3& c) const;
+
     /// Local minima of the distance from c to the surface that are closer than reach, one per
     /// feature, nearest first; writes at most maxOut into out and returns how many.
     int nearestPoints(const Vec3& c, double reach, MeshPoint* out, int maxOut) const;
@@ -117,9 +122,6 @@ class TriangleMesh {
         std::uint32_t firstTri, nTri; ///< into edgeTri_
     };
     bool isDegenerate(std::size_t t) const { return area_[t] <= degenerateArea_; }
-    /// Are faces a and b two faces of a shallow concave fold seen from c (a shared vertex,
-    /// normals towards c within 20 deg)?
-    bool shallowFold(std::int32_t a, std::int32_t b, const Vec3& c) const;
     /// Is the nearest point p of feature f a local minimum seen from c?
     bool inNormalCone(std::int32_t feature, const Vec3& p, const Vec3& c) const;
     void buildGrid();
