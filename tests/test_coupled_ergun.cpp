@@ -50,6 +50,16 @@ TEST(CoupledErgun, FixedBedPressureGradientFollowsErgunSerialAndParallel) {
     const fs::path dir = preparedCase("ergun");
     ASSERT_TRUE(demtest::meshAndRun(dir));
     const std::vector<double> serial = bedGradients(dir);
+    // every exchange: the 2200 grains' volume mapped whole (sample points near the walls stay in
+    // their cells), and the drag they gain is what the fluid loses
+    const auto coupling = demtest::readRows(dir / "postProcessing/coupling/0/coupling.dat");
+    ASSERT_GT(coupling.size(), 600u);
+    for (const auto& r : coupling) {
+        ASSERT_NEAR(r[11], r[12], 1e-12 * r[12]) << "t " << r[0];
+        const double gain = std::hypot(r[2], r[3], r[4]);
+        for (int k = 0; k < 3; ++k)
+            ASSERT_NEAR(r[5 + k], r[2 + k], 1e-10 * gain + 1e-300) << "t " << r[0];
+    }
     for (int k = 0; k < 3; ++k) {
         const Window& w = kWindows[k];
         // the bed's void fraction between the probes: layers 6 to 9 of 5 mm cells, 16 a layer

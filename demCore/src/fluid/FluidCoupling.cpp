@@ -2,7 +2,6 @@
 
 #include "core/Error.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 namespace dem {
@@ -45,8 +44,15 @@ void setFluidLoads(ParticleStore& p, const std::vector<Vec3>& force,
         throw RunError("setFluidLoads: " + std::to_string(force.size()) + " forces and " +
                        std::to_string(torque.size()) + " torques for " +
                        std::to_string(p.nOwned()) + " particles");
-    std::copy(force.begin(), force.end(), p.fluidForce.begin());
-    std::copy(torque.begin(), torque.end(), p.fluidTorque.begin());
+    // the force array holds the loads of the step just ended, which the next step's first half
+    // kick takes: swap the fluid's part there too, so the new load acts over exactly the
+    // interval it was given for (the impulse is then F times the interval, as the fluid's)
+    for (std::size_t i = 0; i < p.nOwned(); ++i) {
+        p.force[i] += force[i] - p.fluidForce[i];
+        p.torque[i] += torque[i] - p.fluidTorque[i];
+        p.fluidForce[i] = force[i];
+        p.fluidTorque[i] = torque[i];
+    }
 }
 
 Vec3 totalFluidForce(const ParticleStore& p) {

@@ -23,7 +23,8 @@ double particleVolume(const ParticleStore& p, std::size_t i);
 std::size_t volumeSamplePoints(const ParticleStore& p, std::size_t i, int perAxis,
                                std::vector<Vec3>& out);
 
-/// Sets the fluid loads of every owned particle (arrays indexed as the store is now).
+/// Sets the fluid loads of every owned particle (arrays indexed as the store is now), from the
+/// next step on: the new loads act over exactly the following steps.
 void setFluidLoads(ParticleStore& p, const std::vector<Vec3>& force,
                    const std::vector<Vec3>& torque);
 

@@ -203,6 +203,9 @@ void writeRestartData(const fs::path& file, const Simulation& sim, const Restart
     o.vec(q);
     o.vec(p.force);
     o.vec(p.torque);
+    // a coupled run's fluid loads (the force array above includes them)
+    o.vec(p.fluidForce);
+    o.vec(p.fluidTorque);
     // neighbour list: reference positions reproduce the list exactly
     const NeighbourList& nl = sim.neighbourList();
     o.pod(nl.skin());
@@ -295,6 +298,8 @@ void readRestart(const fs::path& file, Simulation& sim, RestartExtras& extras) {
         p.q[i] = Quat(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]);
     in.into(p.force);
     in.into(p.torque);
+    in.into(p.fluidForce);
+    in.into(p.fluidTorque);
     p.setNextId(nextId);
     sim.particles = std::move(p);
 

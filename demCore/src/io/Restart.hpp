@@ -16,7 +16,7 @@
 namespace dem {
 
 /// First and last 16 bytes of every restart file (the format version is in it).
-inline constexpr char kRestartMagic[16] = "DEMFOAM-RST-v7";
+inline constexpr char kRestartMagic[16] = "DEMFOAM-RST-v8";
 
 /// Values the driver keeps across a restart (running averages and the like).
 using RestartExtras = std::map<std::string, double>;
