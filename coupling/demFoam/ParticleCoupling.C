@@ -289,26 +289,20 @@ void ParticleCoupling::giveLoads(const volVectorField& U, const volScalarField& 
     const volVectorField gradP(fvc::reconstruct(fvc::snGrad(p) * mesh_.magSf()));
     tmp<volVectorField> viscous;
     if (viscousForce_) viscous = fvc::laplacian(nuEff, U);
-    List<vector> force(n, Zero);
+    // the drag (kept apart for the conservation check) and the other fluid forces, per share
+    List<vector> drag(n, Zero), force(n, Zero);
     for (std::size_t i = 0; i < n; ++i) {
         for (label s = start_[i]; s < start_[i + 1]; ++s) {
             const Share& sh = shares_[s];
-            vector f = sh.weight * K_[i] * (U[sh.cell] - toFoam(v_[i]));
-            if (pressureForce_) f -= sh.weight * rho_ * volume_[i] * gradP[sh.cell];
-            if (viscousForce_) f += sh.weight * rho_ * volume_[i] * viscous()[sh.cell];
-            force[i] += f;
+            drag[i] += sh.weight * K_[i] * (U[sh.cell] - toFoam(v_[i]));
+            if (pressureForce_) force[i] -= sh.weight * rho_ * volume_[i] * gradP[sh.cell];
+            if (viscousForce_) force[i] += sh.weight * rho_ * volume_[i] * viscous()[sh.cell];
         }
     }
-    Pstream::listCombineGather(force, plusEqOp<vector>());
-    Pstream::listCombineScatter(force);
-
-    // drag alone, for the conservation check: recomputed from the same terms
-    List<vector> drag(n, Zero);
-    for (std::size_t i = 0; i < n; ++i)
-        for (label s = start_[i]; s < start_[i + 1]; ++s)
-            drag[i] += shares_[s].weight * K_[i] * (U[shares_[s].cell] - toFoam(v_[i]));
-    Pstream::listCombineGather(drag, plusEqOp<vector>());
-    Pstream::listCombineScatter(drag);
+    for (List<vector>* l : {&drag, &force}) {
+        Pstream::listCombineGather(*l, plusEqOp<vector>());
+        Pstream::listCombineScatter(*l);
+    }
 
     std::vector<dem::Vec3> F(n), T(n, dem::Vec3::Zero());
     dragOnParticles_ = Zero;
@@ -320,7 +314,7 @@ void ParticleCoupling::giveLoads(const volVectorField& U, const volScalarField& 
             meanSlip_ += drag[i] / K_[i];
             ++withDrag;
         }
-        vector f = force[i];
+        vector f = drag[i] + force[i];
         // buoyancy: p carries no hydrostatic part, so the weight of displaced fluid is explicit
         if (pressureForce_ && inMesh_[i]) f -= rho_ * volume_[i] * g_;
         F[i] = toDem(f);
