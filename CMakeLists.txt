@@ -13,11 +13,13 @@ option(DEM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer"
 option(DEM_WERROR "Treat warnings in project code as errors" OFF)
 option(DEM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DEM_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+# sqrt() need not set errno (nothing reads it), and no code tests or traps floating-point
+# exception flags: without these two the compiler may neither vectorise loops with square roots
+# nor take a division on every lane of a branch-free select, as the batched contact kernels do
+# (contact/ContactBatch.hpp). Neither changes any IEEE result.
+add_compile_options(-fno-math-errno -fno-trapping-math)
 # Off by default so that a build runs on any x86-64; on: code for this machine's CPU only
-# (AVX2/FMA/AVX-512 where present, about 15 % faster in the dense-bed benchmark).
-# sqrt() need not set errno (nothing reads it): without this the compiler may not vectorise
-# loops with square roots, as the batched contact kernels have
-add_compile_options(-fno-math-errno)
+# (AVX2/FMA/AVX-512 where present).
 option(DEM_NATIVE "Compile for the build machine's CPU (-march=native)" OFF)
 if(DEM_NATIVE)
   add_compile_options(-march=native)

@@ -1,7 +1,11 @@
 // ctest-label: unit
 // The pair loop compiled for a law (its evaluate inlined, sim/PairSweep.hpp) gives the same
-// forces and torques as the generic loop that calls the law through the vtable.
+// forces and torques as the generic loop that calls the law through the vtable; the batched
+// sphere loop (sim/BatchedSphereSweep.hpp) gives the scalar loop's, and its generic and AVX2
+// forms agree bit for bit.
 #include "TestSupport.hpp"
+
+#include "sim/BatchedSphereSweep.hpp"
 
 #include <gtest/gtest.h>
 
@@ -119,3 +123,100 @@ INSTANTIATE_TEST_SUITE_P(Laws, PairLoops, ::testing::Combine(::testing::Bool(), 
                              return std::string(std::get<0>(info.param) ? "hertz" : "linear") +
                                     (std::get<1>(info.param) ? "_energy" : "_noEnergy");
                          });
+
+namespace {
+
+/// A jammed lattice: 9^3 spheres 4 mm apart with radii 2 mm +- 2 %, so that about half the
+/// neighbours overlap, with random velocities and spins, in a box; linear law with rolling
+/// friction. Hundreds of contacts at once, most of them rolling, sticking or sliding.
+std::unique_ptr<Simulation> jammedLattice(bool energy) {
+    auto s = demtest::makeSim(2500.0);
+    s->setLaw(0, 0, makeLaw(false));
+    s->setLaw(0, 1, makeLaw(false));
+    const double a = 0.004;
+    s->walls.push_back(std::make_unique<BoxWall>("box", 1, Vec3::Zero(), Vec3::Constant(9 * a)));
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    ParticleId id = 0;
+    for (int i = 0; i < 9; ++i)
+        for (int j = 0; j < 9; ++j)
+            for (int k = 0; k < 9; ++k) {
+                const Vec3 x = a * Vec3(i + 0.5, j + 0.5, k + 0.5);
+                const double r = 0.5 * a * (1.0 + 0.02 * u(rng));
+                const Vec3 v = 0.05 * Vec3(u(rng), u(rng), u(rng));
+                const Vec3 w = 50.0 * Vec3(u(rng), u(rng), u(rng));
+                s->particles.addSphere(id++, 0, r, 2500.0, x, v, w);
+            }
+    s->gravity = Vec3(0, 0, -9.81);
+    s->dt = s->minCollisionTime(1.0) / 30;
+    s->skin = 0.0004;
+    s->trackEnergy = energy;
+    s->initialise();
+    return s;
+}
+
+/// Restores the automatic choice of the batched loop's form when a test ends.
+struct IsaGuard {
+    ~IsaGuard() { batchIsaOverride() = BatchIsa::automatic; }
+};
+
+} // namespace
+
+// From one state, a step with the energy books off (the batched loop) gives the forces, torques
+// and tangential springs of a step with them on (the scalar loop), to round-off.
+TEST(BatchedSphereLoop, OneStepMatchesScalarLoop) {
+    auto a = jammedLattice(true), b = jammedLattice(true);
+    for (int k = 0; k < 300; ++k) { // the same scalar steps: the same state, bit for bit
+        a->step();
+        b->step();
+    }
+    ASSERT_EQ(a->particles.x, b->particles.x);
+    b->trackEnergy = false;
+    std::size_t compared = 0;
+    for (int k = 0; k < 2; ++k) { // the second step also reads the springs the first wrote
+        a->step();
+        b->step();
+        ASSERT_GT(a->contactStats().contacts, 1000u);
+        EXPECT_EQ(a->contactStats().contacts, b->contactStats().contacts);
+        EXPECT_NEAR(a->contactStats().meanOverlap, b->contactStats().meanOverlap,
+                    1e-12 * a->contactStats().meanOverlap);
+        double fScale = 0, tScale = 0, fDiff = 0, tDiff = 0;
+        for (std::size_t i = 0; i < a->particles.size(); ++i) {
+            fScale = std::max(fScale, a->particles.force[i].norm());
+            tScale = std::max(tScale, a->particles.torque[i].norm());
+            fDiff = std::max(fDiff, (a->particles.force[i] - b->particles.force[i]).norm());
+            tDiff = std::max(tDiff, (a->particles.torque[i] - b->particles.torque[i]).norm());
+            ++compared;
+        }
+        EXPECT_LE(fDiff, 1e-12 * fScale) << "step " << k;
+        EXPECT_LE(tDiff, 1e-12 * tScale) << "step " << k;
+    }
+    EXPECT_EQ(compared, 2 * a->particles.size());
+}
+
+// The generic (SSE2) and AVX2 forms of the batched loop round every operation alike: a run is
+// the same to the last bit whichever the CPU takes.
+TEST(BatchedSphereLoop, GenericAndAvx2FormsAgreeBitForBit) {
+#if defined(__x86_64__) && defined(__GNUC__)
+    if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "this CPU has no AVX2";
+#else
+    GTEST_SKIP() << "the AVX2 form is built for x86-64 only";
+#endif
+    IsaGuard guard;
+    auto a = jammedLattice(false), b = jammedLattice(false);
+    std::size_t contacts = 0;
+    for (int k = 0; k < 1000; ++k) {
+        batchIsaOverride() = BatchIsa::generic;
+        ASSERT_FALSE(batchUsesAvx2());
+        a->step();
+        batchIsaOverride() = BatchIsa::avx2;
+        ASSERT_TRUE(batchUsesAvx2());
+        b->step();
+        contacts += a->contactStats().contacts;
+    }
+    EXPECT_GT(contacts, 1000000u);
+    // exact equality: one operation rounded differently would have grown to ~1e-6 by now
+    EXPECT_EQ(a->particles.x, b->particles.x);
+    EXPECT_EQ(a->particles.omega, b->particles.omega);
+    EXPECT_EQ(a->particles.force, b->particles.force);
+}

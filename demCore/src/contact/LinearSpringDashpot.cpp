@@ -4,7 +4,7 @@
 #include "contact/TangentialSpring.hpp"
 #include "core/Error.hpp"
 #include "io/Dict.hpp"
-#include "sim/PairSweep.hpp"
+#include "sim/BatchedSphereSweep.hpp"
 
 #include <cmath>
 
@@ -73,6 +73,21 @@ DEM_ALWAYS_INLINE ContactForce LinearSpringDashpot::compute(const ContactGeometr
                          h, f);
     applyRollingResistance(p_.common, g, f);
     return f;
+}
+
+DEM_ALWAYS_INLINE void LinearSpringDashpot::computeBatch(SphereContactBatch& b, double dt) const {
+    const double kn = p_.kn, kt = kt_, cn = cnPerRootMass_, ct = ctPerRootMass_;
+    const double mu = p_.common.friction;
+    alignas(64) double fn[SphereContactBatch::kLanes];
+#pragma omp simd
+    for (unsigned c = 0; c < b.n; ++c) {
+        const double rootMass = std::sqrt(b.effMass[c]);
+        const double spring = kn * b.overlap[c];
+        fn[c] = springDashpotLane(b, c, spring, cn * rootMass, 0.5 * spring * b.overlap[c], kt,
+                                  ct * rootMass, mu, dt);
+    }
+    b.rolling = false;
+    if (p_.common.rollingFriction > 0.0) rollingResistanceLanes(b, fn, p_.common.rollingFriction);
 }
 
 ContactForce LinearSpringDashpot::evaluate(const ContactGeometry& g, ContactHistory& h,

@@ -8,6 +8,7 @@
 // (projected, length kept) and reset to the Coulomb limit while sliding.
 #pragma once
 
+#include "contact/ContactBatch.hpp"
 #include "contact/ContactLaw.hpp"
 
 namespace dem {
@@ -31,6 +32,9 @@ class LinearSpringDashpot final : public ContactLaw {
     /// The law itself, non-virtual, for the compiled pair loop (defined in the .cpp, the only
     /// place it is inlined into).
     inline ContactForce compute(const ContactGeometry& g, ContactHistory& h, double dt) const;
+    /// The same law over a batch of sphere contacts (lanes [0, b.n)), for the pair loop of
+    /// runs without energy books.
+    inline void computeBatch(SphereContactBatch& b, double dt) const;
     double collisionTime(double effMass, double effRadius, double impactSpeed) const override;
     double maxOverlap(double effMass, double effRadius, double impactSpeed) const override;
     std::vector<std::pair<std::string, double>> coefficients() const override;

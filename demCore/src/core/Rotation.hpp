@@ -18,8 +18,12 @@ inline Quat rotatedBy(const Quat& q, const Vec3& omega, double dt) {
     if (a2 == 0.0) return q;
     double c, sOverW; // cos(a) and sin(a) / |omega|
     if (a2 < 1e-4) {
-        c = 1.0 - a2 / 2.0 * (1.0 - a2 / 12.0 * (1.0 - a2 / 30.0));
-        sOverW = h * (1.0 - a2 / 6.0 * (1.0 - a2 / 20.0 * (1.0 - a2 / 42.0)));
+        // the coefficients as reciprocals: six divisions per particle and step cost more than
+        // the rest of the turn (the rounding of the constants is far below the a^8 cut)
+        constexpr double k6 = 1.0 / 6.0, k12 = 1.0 / 12.0, k20 = 1.0 / 20.0, k30 = 1.0 / 30.0,
+                         k42 = 1.0 / 42.0;
+        c = 1.0 - 0.5 * a2 * (1.0 - a2 * k12 * (1.0 - a2 * k30));
+        sOverW = h * (1.0 - a2 * k6 * (1.0 - a2 * k20 * (1.0 - a2 * k42)));
     } else {
         const double a = std::sqrt(a2);
         c = std::cos(a);

@@ -13,6 +13,7 @@
 // particles, so sphere beds run the loop they always ran.
 #pragma once
 
+#include "contact/ContactBatch.hpp"
 #include "contact/ContactLaw.hpp"
 #include "contact/ShapeContact.hpp"
 #include "particles/ParticleStore.hpp"
@@ -21,6 +22,7 @@
 #include <cmath>
 #include <cstdint>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace dem {
@@ -263,6 +265,16 @@ template <class Law, bool Energy, bool Shapes> void sweepPairsImpl(PairSweep& s)
     }
 }
 
+/// Whether Law evaluates batches of sphere contacts (has computeBatch, see LinearSpringDashpot).
+template <class Law, class = void> struct HasBatch : std::false_type {};
+template <class Law>
+struct HasBatch<Law, std::void_t<decltype(std::declval<const Law&>().computeBatch(
+                         std::declval<SphereContactBatch&>(), 0.0))>> : std::true_type {};
+
+/// The batched pair loop of sphere runs without energy books (sim/BatchedSphereSweep.hpp; the
+/// law's file includes it).
+template <class Law> void sweepSpheresBatched(PairSweep& s);
+
 } // namespace detail
 
 /// The pair loop for law class Law: every law of the sweep must be a Law (or derived from it).
@@ -275,6 +287,8 @@ template <class Law> void sweepPairs(PairSweep& s) {
     } else {
         if (s.energy)
             detail::sweepPairsImpl<Law, true, false>(s);
+        else if constexpr (detail::HasBatch<Law>::value)
+            detail::sweepSpheresBatched<Law>(s);
         else
             detail::sweepPairsImpl<Law, false, false>(s);
     }
