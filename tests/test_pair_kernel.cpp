@@ -1,8 +1,8 @@
 // ctest-label: unit
 // The pair loop compiled for a law (its evaluate inlined, sim/PairSweep.hpp) gives the same
 // forces and torques as the generic loop that calls the law through the vtable; the batched
-// sphere loop (sim/BatchedSphereSweep.hpp) gives the scalar loop's, and its generic and AVX2
-// forms agree bit for bit.
+// sphere loop (sim/BatchedSphereSweep.hpp) gives the scalar loop's, and its generic, AVX2 and
+// AVX-512 forms agree bit for bit.
 #include "TestSupport.hpp"
 
 #include "sim/BatchedSphereSweep.hpp"
@@ -127,12 +127,12 @@ INSTANTIATE_TEST_SUITE_P(Laws, PairLoops, ::testing::Combine(::testing::Bool(), 
 namespace {
 
 /// A jammed lattice: 9^3 spheres 4 mm apart with radii 2 mm +- 2 %, so that about half the
-/// neighbours overlap, with random velocities and spins, in a box; linear law with rolling
-/// friction. Hundreds of contacts at once, most of them rolling, sticking or sliding.
-std::unique_ptr<Simulation> jammedLattice(bool energy) {
-    auto s = demtest::makeSim(2500.0);
-    s->setLaw(0, 0, makeLaw(false));
-    s->setLaw(0, 1, makeLaw(false));
+/// neighbours overlap, with random velocities and spins, in a box; the law of makeLaw (rolling
+/// friction on). Over a thousand contacts at once, rolling, sticking and sliding.
+std::unique_ptr<Simulation> jammedLattice(bool energy, bool hertz) {
+    auto s = demtest::makeSim(2500.0, hertz ? 5e7 : 0.0);
+    s->setLaw(0, 0, makeLaw(hertz));
+    s->setLaw(0, 1, makeLaw(hertz));
     const double a = 0.004;
     s->walls.push_back(std::make_unique<BoxWall>("box", 1, Vec3::Zero(), Vec3::Constant(9 * a)));
     std::mt19937_64 rng(11);
@@ -164,8 +164,11 @@ struct IsaGuard {
 
 // From one state, a step with the energy books off (the batched loop) gives the forces, torques
 // and tangential springs of a step with them on (the scalar loop), to round-off.
-TEST(BatchedSphereLoop, OneStepMatchesScalarLoop) {
-    auto a = jammedLattice(true), b = jammedLattice(true);
+class BatchedSphereLoop : public ::testing::TestWithParam<bool> {};
+
+TEST_P(BatchedSphereLoop, OneStepMatchesScalarLoop) {
+    const bool hertz = GetParam();
+    auto a = jammedLattice(true, hertz), b = jammedLattice(true, hertz);
     for (int k = 0; k < 300; ++k) { // the same scalar steps: the same state, bit for bit
         a->step();
         b->step();
@@ -194,29 +197,37 @@ TEST(BatchedSphereLoop, OneStepMatchesScalarLoop) {
     EXPECT_EQ(compared, 2 * a->particles.size());
 }
 
-// The generic (SSE2) and AVX2 forms of the batched loop round every operation alike: a run is
-// the same to the last bit whichever the CPU takes.
-TEST(BatchedSphereLoop, GenericAndAvx2FormsAgreeBitForBit) {
+// The generic (SSE2), AVX2 and AVX-512 forms of the batched loop round every operation alike:
+// a run is the same to the last bit whichever the CPU takes.
+TEST_P(BatchedSphereLoop, AllVectorFormsAgreeBitForBit) {
+    const bool hertz = GetParam();
+    std::vector<BatchIsa> forms{BatchIsa::generic};
 #if defined(__x86_64__) && defined(__GNUC__)
-    if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "this CPU has no AVX2";
-#else
-    GTEST_SKIP() << "the AVX2 form is built for x86-64 only";
+    if (__builtin_cpu_supports("avx2")) forms.push_back(BatchIsa::avx2);
+    if (widestBatchIsa() == BatchIsa::avx512) forms.push_back(BatchIsa::avx512);
 #endif
+    if (forms.size() < 2) GTEST_SKIP() << "this CPU runs only the generic form";
     IsaGuard guard;
-    auto a = jammedLattice(false), b = jammedLattice(false);
+    std::vector<std::unique_ptr<Simulation>> sims;
+    for (std::size_t f = 0; f < forms.size(); ++f)
+        sims.push_back(jammedLattice(false, hertz));
     std::size_t contacts = 0;
     for (int k = 0; k < 1000; ++k) {
-        batchIsaOverride() = BatchIsa::generic;
-        ASSERT_FALSE(batchUsesAvx2());
-        a->step();
-        batchIsaOverride() = BatchIsa::avx2;
-        ASSERT_TRUE(batchUsesAvx2());
-        b->step();
-        contacts += a->contactStats().contacts;
+        for (std::size_t f = 0; f < forms.size(); ++f) {
+            batchIsaOverride() = forms[f];
+            ASSERT_EQ(batchIsa(), forms[f]);
+            sims[f]->step();
+        }
+        contacts += sims[0]->contactStats().contacts;
     }
     EXPECT_GT(contacts, 1000000u);
     // exact equality: one operation rounded differently would have grown to ~1e-6 by now
-    EXPECT_EQ(a->particles.x, b->particles.x);
-    EXPECT_EQ(a->particles.omega, b->particles.omega);
-    EXPECT_EQ(a->particles.force, b->particles.force);
+    for (std::size_t f = 1; f < forms.size(); ++f) {
+        EXPECT_EQ(sims[0]->particles.x, sims[f]->particles.x) << "form " << f;
+        EXPECT_EQ(sims[0]->particles.omega, sims[f]->particles.omega) << "form " << f;
+        EXPECT_EQ(sims[0]->particles.force, sims[f]->particles.force) << "form " << f;
+    }
 }
+
+INSTANTIATE_TEST_SUITE_P(Laws, BatchedSphereLoop, ::testing::Bool(),
+                         [](const auto& info) { return info.param ? "hertz" : "linear"; });

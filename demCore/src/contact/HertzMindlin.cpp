@@ -4,7 +4,7 @@
 #include "contact/TangentialSpring.hpp"
 #include "core/Error.hpp"
 #include "io/Dict.hpp"
-#include "sim/PairSweep.hpp"
+#include "sim/BatchedSphereSweep.hpp"
 
 #include <cmath>
 
@@ -34,6 +34,10 @@ void HertzMindlin::init() {
     if (!(p_.effYoungs > 0.0 && p_.effShear > 0.0))
         throw CaseError("hertzMindlin: effective moduli must be positive");
     alpha_ = hertzDampingAlpha(p_.common.restitution);
+    // Mindlin no-slip stiffness kt = 8 G* sqrt(R* dx); the tangential dashpot uses the normal
+    // direction's dimensionless damping on kt (EDEM's convention), times the user's ratio:
+    // Ct = ratio Cn sqrt(kt / Sn) with Sn = dFn/d(dx) = 2 E* sqrt(R* dx), so Ct / Cn is a constant.
+    ctPerCn_ = p_.tangentialDampingRatio * std::sqrt(4.0 * p_.effShear / p_.effYoungs);
 }
 
 DEM_ALWAYS_INLINE ContactForce HertzMindlin::compute(const ContactGeometry& g, ContactHistory& h,
@@ -41,21 +45,34 @@ DEM_ALWAYS_INLINE ContactForce HertzMindlin::compute(const ContactGeometry& g, C
     ContactForce f;
     const double d = g.overlap;
     const double sqrtRd = std::sqrt(g.effRadius * d);
-    const double kh = 4.0 / 3.0 * p_.effYoungs * std::sqrt(g.effRadius);
-    const double spring = 4.0 / 3.0 * p_.effYoungs * sqrtRd * d; // kh d^1.5
+    const double k43E = 4.0 / 3.0 * p_.effYoungs;
+    const double spring = k43E * sqrtRd * d; // kh d^1.5 with kh = (4/3) E* sqrt(R*)
     const double vn = g.vRel.dot(g.normal);
-    const double cn = alpha_ * std::sqrt(g.effMass * kh) * std::sqrt(std::sqrt(d));
+    // Cn = alpha sqrt(m* kh) d^(1/4) = alpha sqrt(m* (4/3) E* sqrt(R* d)): one root, not three
+    const double cn = alpha_ * std::sqrt(g.effMass * k43E * sqrtRd);
     normalSpringDashpot(spring, -cn * vn, 0.4 * spring * d, g, f); // energy (2/5) kh d^2.5
     const double fn = f.normalForce;
-
-    // Mindlin no-slip stiffness; the dashpot uses the same dimensionless damping as the normal
-    // direction, on the tangential stiffness (EDEM's convention), times the user's ratio.
     const double kt = 8.0 * p_.effShear * sqrtRd;
-    const double sn = 2.0 * p_.effYoungs * sqrtRd; // dFn/d(delta)
-    const double ct = p_.tangentialDampingRatio * (sn > 0.0 ? cn * std::sqrt(kt / sn) : 0.0);
-    tangentialSpringStep(g, kt, ct, p_.common.friction * fn, dt, h, f);
+    tangentialSpringStep(g, kt, ctPerCn_ * cn, p_.common.friction * fn, dt, h, f);
     applyRollingResistance(p_.common, g, f);
     return f;
+}
+
+DEM_ALWAYS_INLINE void HertzMindlin::computeBatch(SphereContactBatch& b, double dt) const {
+    const double k43E = 4.0 / 3.0 * p_.effYoungs, k8G = 8.0 * p_.effShear;
+    const double alpha = alpha_, ctPerCn = ctPerCn_, mu = p_.common.friction;
+    alignas(64) double fn[SphereContactBatch::kLanes];
+#pragma omp simd
+    for (unsigned c = 0; c < b.n; ++c) {
+        const double d = b.overlap[c];
+        const double sqrtRd = std::sqrt(b.effRadius[c] * d);
+        const double spring = k43E * sqrtRd * d;
+        const double cn = alpha * std::sqrt(b.effMass[c] * k43E * sqrtRd);
+        fn[c] = springDashpotLane(b, c, spring, cn, 0.4 * spring * d, k8G * sqrtRd, ctPerCn * cn,
+                                  mu, dt);
+    }
+    b.rolling = false;
+    if (p_.common.rollingFriction > 0.0) rollingResistanceLanes(b, fn, p_.common.rollingFriction);
 }
 
 ContactForce HertzMindlin::evaluate(const ContactGeometry& g, ContactHistory& h, double dt) const {

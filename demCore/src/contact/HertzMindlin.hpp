@@ -7,6 +7,7 @@
 // restitution independent of impact speed (Tsuji et al. 1992) and alpha is solved exactly for it.
 #pragma once
 
+#include "contact/ContactBatch.hpp"
 #include "contact/ContactLaw.hpp"
 
 namespace dem {
@@ -28,6 +29,9 @@ class HertzMindlin final : public ContactLaw {
     /// The law itself, non-virtual, for the compiled pair loop (defined in the .cpp, the only
     /// place it is inlined into).
     inline ContactForce compute(const ContactGeometry& g, ContactHistory& h, double dt) const;
+    /// The same law over a batch of sphere contacts (lanes [0, b.n)), for the pair loop of
+    /// runs without energy books.
+    inline void computeBatch(SphereContactBatch& b, double dt) const;
     double collisionTime(double effMass, double effRadius, double impactSpeed) const override;
     double maxOverlap(double effMass, double effRadius, double impactSpeed) const override;
     std::vector<std::pair<std::string, double>> coefficients() const override;
@@ -37,6 +41,7 @@ class HertzMindlin final : public ContactLaw {
     void init();
     HertzMindlinParams p_;
     double alpha_ = 0.0;
+    double ctPerCn_ = 0.0; ///< tangential over normal dashpot coefficient
 };
 
 } // namespace dem

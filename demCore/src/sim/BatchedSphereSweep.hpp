@@ -7,10 +7,11 @@
 // loads are scattered back in list order. Each row's own loads are still summed over the row and
 // added once, as in the scalar loop.
 //
-// The loop is compiled twice: for any x86-64 (SSE2) and for AVX2, picked once at run time from
-// the CPU. Neither uses fused multiply-adds, and both round every operation alike (IEEE), so the
-// two give the same numbers to the last bit: a run does not depend on the machine it ran on.
-// Only a build with DEM_NATIVE (-march=native) may contract and so differ.
+// The loop is compiled three times: for any x86-64 (SSE2), for AVX2 and for AVX-512, and the
+// widest the CPU has is picked once at run time. None contracts a multiply and an add into one
+// rounding (the build has -ffp-contract=off), and IEEE rounds every other operation alike in any
+// vector width, so the three give the same numbers to the last bit: a run does not depend on
+// the machine it ran on.
 //
 // Included by the file of each law that has computeBatch (LinearSpringDashpot.cpp).
 #pragma once
@@ -22,24 +23,34 @@
 namespace dem {
 
 /// Which compiled form the batched sphere loop takes.
-enum class BatchIsa { automatic, generic, avx2 };
+enum class BatchIsa { automatic, generic, avx2, avx512 };
 
-/// Forces one form of the batched loop (tests: both must agree bit for bit); `automatic` (the
-/// default) takes AVX2 where the CPU has it. Set it between steps, not during one.
+/// Forces one form of the batched loop (tests: all must agree bit for bit); `automatic` (the
+/// default) takes the widest the CPU has. Set it between steps, not during one.
 inline BatchIsa& batchIsaOverride() {
     static BatchIsa isa = BatchIsa::automatic;
     return isa;
 }
 
-/// Whether the batched loop runs its AVX2 form on this machine now.
-inline bool batchUsesAvx2() {
+/// The widest form of the batched loop this CPU can run.
+inline BatchIsa widestBatchIsa() {
 #if defined(__x86_64__) && defined(__GNUC__)
-    static const bool cpuHasAvx2 = __builtin_cpu_supports("avx2");
-    const BatchIsa isa = batchIsaOverride();
-    return isa == BatchIsa::avx2 || (isa == BatchIsa::automatic && cpuHasAvx2);
+    static const BatchIsa widest = [] {
+        if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+            __builtin_cpu_supports("avx512dq"))
+            return BatchIsa::avx512;
+        return __builtin_cpu_supports("avx2") ? BatchIsa::avx2 : BatchIsa::generic;
+    }();
+    return widest;
 #else
-    return false;
+    return BatchIsa::generic;
 #endif
+}
+
+/// The form the batched loop runs now: the override, or the widest.
+inline BatchIsa batchIsa() {
+    const BatchIsa isa = batchIsaOverride();
+    return isa == BatchIsa::automatic ? widestBatchIsa() : isa;
 }
 
 namespace detail {
@@ -234,6 +245,12 @@ __attribute__((target("avx2"))) void sweepSphereRowsAvx2(PairSweep& s, std::size
                                                          std::size_t end) {
     sweepSphereRowsBody<Law>(s, begin, end);
 }
+
+template <class Law>
+__attribute__((target("avx512f,avx512vl,avx512dq"))) void
+sweepSphereRowsAvx512(PairSweep& s, std::size_t begin, std::size_t end) {
+    sweepSphereRowsBody<Law>(s, begin, end);
+}
 #endif
 
 template <class Law> void sweepSpheresBatched(PairSweep& s) {
@@ -243,12 +260,18 @@ template <class Law> void sweepSpheresBatched(PairSweep& s) {
     const std::size_t share = s.rows / nt, extra = s.rows % nt;
     const std::size_t begin = t * share + std::min(t, extra);
     const std::size_t end = begin + share + (t < extra ? 1 : 0);
+    switch (batchIsa()) {
 #if defined(__x86_64__) && defined(__GNUC__)
-    if (batchUsesAvx2())
+    case BatchIsa::avx512:
+        sweepSphereRowsAvx512<Law>(s, begin, end);
+        break;
+    case BatchIsa::avx2:
         sweepSphereRowsAvx2<Law>(s, begin, end);
-    else
+        break;
 #endif
+    default:
         sweepSphereRowsGeneric<Law>(s, begin, end);
+    }
 #pragma omp barrier // every thread's loads complete before they are summed
 }
 
