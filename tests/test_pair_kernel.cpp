@@ -231,3 +231,23 @@ TEST_P(BatchedSphereLoop, AllVectorFormsAgreeBitForBit) {
 
 INSTANTIATE_TEST_SUITE_P(Laws, BatchedSphereLoop, ::testing::Bool(),
                          [](const auto& info) { return info.param ? "hertz" : "linear"; });
+
+// A sphere's orientation does not enter its dynamics: with `sphereOrientation` off the run is the
+// same to the last bit, and the spheres keep the orientation they started with; on, each
+// sphere's orientation has turned with its spin.
+TEST(SphereOrientation, OffLeavesTheDynamicsAndKeepsTheStartOrientation) {
+    auto on = jammedLattice(false, false), off = jammedLattice(false, false);
+    off->sphereOrientation = false;
+    for (int k = 0; k < 500; ++k) {
+        on->step();
+        off->step();
+    }
+    EXPECT_EQ(on->particles.x, off->particles.x);
+    EXPECT_EQ(on->particles.omega, off->particles.omega);
+    std::size_t turned = 0;
+    for (std::size_t i = 0; i < on->particles.size(); ++i) {
+        EXPECT_EQ(off->particles.q[i].coeffs(), Quat::Identity().coeffs());
+        turned += on->particles.q[i].angularDistance(Quat::Identity()) > 1e-3;
+    }
+    EXPECT_GT(turned, on->particles.size() / 2); // started with spins of tens of rad/s
+}

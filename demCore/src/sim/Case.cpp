@@ -602,7 +602,7 @@ std::unique_ptr<Case> loadCase(const fs::path& caseDir) {
     const Dict root = Dict::load(c->file.string());
     // a misspelt section would otherwise show up as a missing one, or not at all
     root.rejectUnknown({"time", "gravity", "materials", "interactions", "particles", "walls",
-                        "neighbour", "output", "functions", "inlets", "outlets"});
+                        "neighbour", "integration", "output", "functions", "inlets", "outlets"});
     Simulation& sim = c->sim;
     // sections are read in dependency order; 'time' needs particles and laws for t_c
     sim.gravity = root.getVec3("gravity", Vec3(0, 0, -9.81));
@@ -626,6 +626,9 @@ std::unique_ptr<Case> loadCase(const fs::path& caseDir) {
     if (!std::isfinite(dMin)) dMin = 0.0;
     sim.skin = nb.getNonNegative("skin", 0.25 * dMin);
     nb.rejectUnknown();
+    const Dict integ = root.subOrEmpty("integration");
+    sim.sphereOrientation = integ.getBool("sphereOrientation", true);
+    integ.rejectUnknown();
 
     readTimeAndOutput(root, *c);
     root.rejectUnknown();

@@ -98,6 +98,7 @@ void Simulation::step() {
     ParticleStore& p = particles;
     const std::size_t n = p.nOwned();
     const double h = 0.5 * dt;
+    const bool turnSpheres = sphereOrientation;
     chooseThreads();
 
 #pragma omp parallel for schedule(static) num_threads(nThreads_)
@@ -106,7 +107,7 @@ void Simulation::step() {
         p.x[i] += dt * p.v[i];
         if (p.isSphere(i)) {
             p.omega[i] += h * p.invInertia[i] * p.torque[i];
-            p.q[i] = rotatedBy(p.q[i], p.omega[i], dt);
+            if (turnSpheres) p.q[i] = rotatedBy(p.q[i], p.omega[i], dt);
         } else { // asymmetric body: omega changes between kicks too (Euler's equations)
             const Vec3 I = p.principalInertia(i);
             kickAngularMomentum(p.q[i], p.omega[i], I, p.torque[i], h);
@@ -424,8 +425,7 @@ void Simulation::wallContacts() {
                         tl.wallSamples.push_back(
                             {static_cast<std::int32_t>(w), t.facet >= 0 ? t.facet : t.element,
                              static_cast<std::uint32_t>(i), armI, t.normal, -f.force, 0.0, 0.0,
-                             f.normalDamping, f.tangentialDamping + f.friction,
-                             f.slipDissipation});
+                             f.normalDamping, f.tangentialDamping + f.friction, f.slipDissipation});
                     ++tl.counter.stats.wallContacts;
                     tl.counter.count(t.overlap / (2.0 * p.equivalentRadius(i)), f);
                     if (trackEnergy)

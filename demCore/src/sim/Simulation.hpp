@@ -67,6 +67,9 @@ class Simulation {
     double dt = 0.0;
     double skin = 0.0;       ///< absolute neighbour skin, m
     bool trackEnergy = true; ///< book dissipation every step (a second pass over contacts)
+    /// turn the spheres' orientations with their spin (it does not enter a sphere's dynamics:
+    /// output only); off, spheres keep the orientation they started with
+    bool sphereOrientation = true;
     /// re-order particles along the cell grid at the first neighbour rebuild this many steps
     /// after the last re-order (memory locality); 0 disables
     std::int64_t sortInterval = 1000;
