@@ -20,6 +20,8 @@
 
 #include <omp.h>
 
+#include <algorithm>
+
 namespace dem {
 
 /// Which compiled form the batched sphere loop takes.
@@ -254,12 +256,20 @@ sweepSphereRowsAvx512(PairSweep& s, std::size_t begin, std::size_t end) {
 #endif
 
 template <class Law> void sweepSpheresBatched(PairSweep& s) {
-    // this thread's block of rows, split as a static `omp for` would
+    // This thread's block of rows: blocks of equal numbers of listed pairs, not of rows (the
+    // rows of a bed's dense bottom are longer than those of its loose top, and the particles are
+    // sorted by place). The split depends on the list alone: deterministic for a thread count.
     const auto nt = static_cast<std::size_t>(omp_get_num_threads());
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
-    const std::size_t share = s.rows / nt, extra = s.rows % nt;
-    const std::size_t begin = t * share + std::min(t, extra);
-    const std::size_t end = begin + share + (t < extra ? 1 : 0);
+    const std::uint64_t pairs = s.rows > 0 ? s.offset[s.rows] : 0;
+    auto rowAt = [&](std::size_t u) { // first row of block u
+        if (u == 0) return std::size_t{0};
+        if (u >= nt) return s.rows;
+        const auto target = static_cast<std::uint32_t>(pairs * u / nt);
+        return static_cast<std::size_t>(std::lower_bound(s.offset, s.offset + s.rows, target) -
+                                        s.offset);
+    };
+    const std::size_t begin = rowAt(t), end = rowAt(t + 1);
     switch (batchIsa()) {
 #if defined(__x86_64__) && defined(__GNUC__)
     case BatchIsa::avx512:

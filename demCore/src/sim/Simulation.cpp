@@ -300,9 +300,11 @@ void Simulation::pairContacts() {
         tl.counter.clear();
         Vec3* F = p.force.data();
         Vec3* T = p.torque.data();
-        if (t > 0) {
-            tl.force.assign(n, Vec3::Zero());
-            tl.torque.assign(n, Vec3::Zero());
+        if (t > 0) { // zero: fresh, or emptied by the last step's sum below
+            if (tl.force.size() != n) {
+                tl.force.assign(n, Vec3::Zero());
+                tl.torque.assign(n, Vec3::Zero());
+            }
             F = tl.force.data();
             T = tl.torque.data();
         }
@@ -325,9 +327,12 @@ void Simulation::pairContacts() {
         if (nThreads > 1) {
 #pragma omp for schedule(static)
             for (std::size_t i = 0; i < n; ++i)
-                for (int u = 1; u < nThreads; ++u) {
-                    p.force[i] += threadLocal_[u].force[i];
-                    p.torque[i] += threadLocal_[u].torque[i];
+                for (int u = 1; u < nThreads; ++u) { // add, and empty for the next step
+                    ThreadLocal& other = threadLocal_[u];
+                    p.force[i] += other.force[i];
+                    p.torque[i] += other.torque[i];
+                    other.force[i].setZero();
+                    other.torque[i].setZero();
                 }
         }
     }
