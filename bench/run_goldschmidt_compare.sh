@@ -35,6 +35,8 @@ bash makeGrains.sh constant/grains.txt > /dev/null
 sed -i "s/^endTime .*/endTime         $sim;/; s/^writeInterval .*/writeInterval   $sim;/; s/^deltaT .*/deltaT          2e-5;/" system/controlDict
 sed -i "s/^  stepsPerCollision: 15/  timeStep: 1.6666667e-6   # DPMFoam's 12 collision sub-steps of 2e-5 s/" dem.yaml
 sed -i "s/particles: {interval: 0.01}/particles: {interval: 1}/" dem.yaml
+# DPMFoam's parcels carry no orientation; neither do the spheres here
+printf '\nintegration: {sphereOrientation: false}\n' >> dem.yaml
 blockMesh > log.blockMesh 2>&1
 t0=$(date +%s.%N)
 "$demfoam" > log.demFoam 2>&1

@@ -118,6 +118,7 @@ void NeighbourList::carryHistory(const ParticleStore& p,
 void NeighbourList::buildPairs(const ParticleStore& p, const std::vector<Vec3>& pos) {
     const std::size_t n = p.size();
     offset_.assign(n + 1, 0);
+    rowWork_.assign(n + 1, 0);
     neighbour_.clear();
     if (n == 0) return;
 
@@ -192,6 +193,7 @@ void NeighbourList::buildPairs(const ParticleStore& p, const std::vector<Vec3>& 
     for (std::size_t i = 0; i < n; ++i) {
         const Vec3& xi = pos[i];
         const double ri = p.radius[i];
+        std::uint64_t touching = 0;
         for (int L = level_[i]; L < nLevels; ++L) {
             const Level& lv = levels[L];
             if (lv.count == 0) continue;
@@ -217,12 +219,17 @@ void NeighbourList::buildPairs(const ParticleStore& p, const std::vector<Vec3>& 
                         for (std::uint32_t k = cellStart_[c]; k < cellStart_[c + 1]; ++k) {
                             const std::uint32_t j = cellItems_[k];
                             if (sameLevel && j <= i) continue;
-                            const double cut = ri + p.radius[j] + skin_;
-                            if ((pos[j] - xi).squaredNorm() < cut * cut) neighbour_.push_back(j);
+                            const double rs = ri + p.radius[j], cut = rs + skin_;
+                            const double d2 = (pos[j] - xi).squaredNorm();
+                            if (d2 < cut * cut) {
+                                neighbour_.push_back(j);
+                                touching += d2 < rs * rs;
+                            }
                         }
                     }
         }
         offset_[i + 1] = static_cast<std::uint32_t>(neighbour_.size());
+        rowWork_[i + 1] = rowWork_[i] + (offset_[i + 1] - offset_[i]) + kTouchWork * touching;
     }
 }
 

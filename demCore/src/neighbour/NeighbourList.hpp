@@ -42,6 +42,12 @@ class NeighbourList {
     // CSR access for the force loop
     const std::vector<std::uint32_t>& offsets() const { return offset_; }
     const std::vector<std::uint32_t>& neighbours() const { return neighbour_; }
+    /// Expected pair-loop work of rows [0, i), for splitting rows among threads: listed pairs
+    /// plus kTouchWork more per pair that touched when the list was built (the weight balanced
+    /// two threads on a settled bed to 3 %, docs/models/neighbourSearch.md). A function of the
+    /// list's reference positions, so a restarted run splits as the run it continues.
+    const std::vector<std::uint64_t>& rowWork() const { return rowWork_; }
+    static constexpr std::uint64_t kTouchWork = 1;
     std::vector<ContactHistory>& history() { return history_; }
     /// Per pair, what the narrow phase keeps between steps (its last direction, the warm start
     /// of the next step, and how long the pair is known to stay apart). Empty unless some
@@ -75,6 +81,7 @@ class NeighbourList {
 
     std::vector<std::uint32_t> offset_;
     std::vector<std::uint32_t> neighbour_;
+    std::vector<std::uint64_t> rowWork_;
     std::vector<ContactHistory> history_;
     std::vector<NarrowPhaseHint> hint_;
     double hintTravel_ = 0.0;

@@ -256,18 +256,25 @@ sweepSphereRowsAvx512(PairSweep& s, std::size_t begin, std::size_t end) {
 #endif
 
 template <class Law> void sweepSpheresBatched(PairSweep& s) {
-    // This thread's block of rows: blocks of equal numbers of listed pairs, not of rows (the
-    // rows of a bed's dense bottom are longer than those of its loose top, and the particles are
-    // sorted by place). The split depends on the list alone: deterministic for a thread count.
+    // This thread's block of rows: blocks of equal expected work (NeighbourList::rowWork:
+    // listed pairs, and more for those that touch), not of equal rows: the particles are sorted
+    // by place, and the rows of a bed's dense bottom hold more touching pairs than those of its
+    // loose top. The split is a function of the list: deterministic for a thread count, and
+    // the same in a restarted run (the list is rebuilt from its reference positions).
     const auto nt = static_cast<std::size_t>(omp_get_num_threads());
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
-    const std::uint64_t pairs = s.rows > 0 ? s.offset[s.rows] : 0;
     auto rowAt = [&](std::size_t u) { // first row of block u
         if (u == 0) return std::size_t{0};
         if (u >= nt) return s.rows;
-        const auto target = static_cast<std::uint32_t>(pairs * u / nt);
-        return static_cast<std::size_t>(std::lower_bound(s.offset, s.offset + s.rows, target) -
-                                        s.offset);
+        if (!s.rowWork) { // by listed pairs
+            const std::uint64_t pairs = s.offset[s.rows];
+            const auto target = static_cast<std::uint32_t>(pairs * u / nt);
+            return static_cast<std::size_t>(std::lower_bound(s.offset, s.offset + s.rows, target) -
+                                            s.offset);
+        }
+        const std::uint64_t target = s.rowWork[s.rows] * u / nt;
+        return static_cast<std::size_t>(std::lower_bound(s.rowWork, s.rowWork + s.rows, target) -
+                                        s.rowWork);
     };
     const std::size_t begin = rowAt(t), end = rowAt(t + 1);
     switch (batchIsa()) {

@@ -116,6 +116,9 @@ struct PairSweep {
     /// the travel is below T + G, and is not examined again until then.
     double travel = 0.0;
     ShapeContactSettings shapeSettings{};
+    /// NeighbourList::rowWork (rows + 1 entries): how the batched loop splits the rows among
+    /// threads; nullptr: by listed pairs
+    const std::uint64_t* rowWork = nullptr;
 };
 
 namespace detail {

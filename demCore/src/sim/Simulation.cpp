@@ -322,6 +322,7 @@ void Simulation::pairContacts() {
                         tl.counter,
                         nlist_.contactHints().empty() ? nullptr : nlist_.contactHints().data(),
                         nlist_.hintTravel()};
+        if (nlist_.rowWork().size() == off.size()) sweep.rowWork = nlist_.rowWork().data();
         kernel_(sweep);
         // implicit barrier at the end of the kernel's loop: all buffers complete; sum them
         if (nThreads > 1) {
