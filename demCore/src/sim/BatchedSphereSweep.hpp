@@ -13,7 +13,8 @@
 // vector width, so the three give the same numbers to the last bit: a run does not depend on
 // the machine it ran on.
 //
-// Included by the file of each law that has computeBatch (LinearSpringDashpot.cpp).
+// Included by the file of each law that has computeBatch (LinearSpringDashpot.cpp,
+// HertzMindlin.cpp).
 #pragma once
 
 #include "sim/PairSweep.hpp"
