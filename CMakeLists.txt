@@ -13,14 +13,14 @@ option(DEM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer"
 option(DEM_WERROR "Treat warnings in project code as errors" OFF)
 option(DEM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DEM_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
-# sqrt() need not set errno (nothing reads it), and no code tests or traps floating-point
-# exception flags: without these two the compiler may neither vectorise loops with square roots
-# nor take a division on every lane of a branch-free select, as the batched contact kernels do
-# (contact/ContactBatch.hpp). Neither changes any IEEE result. No fused multiply-adds either
-# (they round once where a multiply and an add round twice): then the kernels compiled for
-# SSE2, AVX2 and AVX-512 (sim/BatchedSphereSweep.hpp), and a DEM_NATIVE build, all give the
-# same numbers to the last bit.
-add_compile_options(-fno-math-errno -fno-trapping-math -ffp-contract=off)
+# sqrt() need not set errno (nothing reads it): without this the compiler would not vectorise
+# loops with square roots, as the batched contact kernels have (contact/ContactBatch.hpp). No
+# fused multiply-adds either (they round once where a multiply and an add round twice): then the
+# kernels compiled for SSE2, AVX2 and AVX-512 (sim/BatchedSphereSweep.hpp), and a DEM_NATIVE
+# build, all give the same numbers to the last bit. Not -fno-trapping-math: demFoam runs under
+# OpenFOAM's trapping of floating-point exceptions (FOAM_SIGFPE), and that flag lets the
+# compiler take a guarded division before its guard.
+add_compile_options(-fno-math-errno -ffp-contract=off)
 # Off by default so that a build runs on any x86-64; on: code for this machine's CPU only
 # (AVX2/FMA/AVX-512 where present).
 option(DEM_NATIVE "Compile for the build machine's CPU (-march=native)" OFF)

@@ -17,6 +17,14 @@
 
 namespace dem {
 
+/// a > b as a quiet comparison (no floating-point exception on NaN). The batch loops take every
+/// operation on every lane and select afterwards; with ordinary comparisons, which may trap,
+/// the compiler would not turn those selects into vector code (unless -fno-trapping-math,
+/// which OpenFOAM's trapping of exceptions in demFoam rules out for the whole build).
+DEM_ALWAYS_INLINE bool quietGreater(double a, double b) {
+    return __builtin_isgreater(a, b);
+}
+
 struct SphereContactBatch {
     static constexpr unsigned kLanes = 32;
     unsigned n = 0; ///< lanes in use
@@ -48,7 +56,8 @@ DEM_ALWAYS_INLINE double springDashpotLane(SphereContactBatch& b, unsigned c, do
                                            double mu, double dt) {
     const double nx = b.nx[c], ny = b.ny[c], nz = b.nz[c];
     const double vn = b.vx[c] * nx + b.vy[c] * ny + b.vz[c] * nz; // < 0 while approaching
-    const double fn = std::max(0.0, spring - cn * vn);
+    const double fn0 = spring - cn * vn;
+    const double fn = quietGreater(fn0, 0.0) ? fn0 : 0.0;
     const double tvx = b.vx[c] - vn * nx, tvy = b.vy[c] - vn * ny, tvz = b.vz[c] - vn * nz;
 
     // the stored spring back in the tangent plane, its length kept
@@ -61,7 +70,8 @@ DEM_ALWAYS_INLINE double springDashpotLane(SphereContactBatch& b, unsigned c, do
     const double len1sq = sx * sx + sy * sy + sz * sz;
     // (each square root and division is taken on every lane, with a harmless argument where
     // its result is not used: a conditional one would keep the loop from vectorising)
-    const bool keep = len1sq > 0.0; // else the spring is zero (or was along n): leave it
+    const bool keep =
+        quietGreater(len1sq, 0.0); // else the spring is zero (or was along n): leave it
     const double scale0 = std::sqrt(len0sq / (keep ? len1sq : 1.0));
     const double scale = keep ? scale0 : 1.0;
     sx = sx * scale + tvx * dt;
@@ -71,12 +81,13 @@ DEM_ALWAYS_INLINE double springDashpotLane(SphereContactBatch& b, unsigned c, do
     const double ftx = -kt * sx - ct * tvx, fty = -kt * sy - ct * tvy, ftz = -kt * sz - ct * tvz;
     const double trialSq = ftx * ftx + fty * fty + ftz * ftz;
     const double limit = mu * fn;
-    const bool slide = trialSq > limit * limit;
+    const bool slide = quietGreater(trialSq, limit * limit);
     // sliding: onto the Coulomb cone, and the spring alone carries that force
     const double cap0 = limit / std::sqrt(slide ? trialSq : 1.0);
     const double cap = slide ? cap0 : 1.0;
-    const double toSpring0 = -1.0 / (kt > 0.0 ? kt : 1.0);
-    const double toSpring = kt > 0.0 ? toSpring0 : 0.0;
+    const bool stiff = quietGreater(kt, 0.0);
+    const double toSpring0 = -1.0 / (stiff ? kt : 1.0);
+    const double toSpring = stiff ? toSpring0 : 0.0;
     const double Fx = ftx * cap, Fy = fty * cap, Fz = ftz * cap;
     sx = slide ? Fx * toSpring : sx;
     sy = slide ? Fy * toSpring : sy;
@@ -102,7 +113,7 @@ DEM_ALWAYS_INLINE void rollingResistanceLanes(SphereContactBatch& b, const doubl
         const double wn = b.wx[c] * nx + b.wy[c] * ny + b.wz[c] * nz;
         const double rx = b.wx[c] - wn * nx, ry = b.wy[c] - wn * ny, rz = b.wz[c] - wn * nz;
         const double wm = std::sqrt(rx * rx + ry * ry + rz * rz);
-        const bool on = (fn[c] > 0.0) & (wm >= 1e-12);
+        const bool on = quietGreater(fn[c], 0.0) & !__builtin_isless(wm, 1e-12);
         const double k0 = -muR * b.effRadius[c] * fn[c] / (on ? wm : 1.0);
         const double k = on ? k0 : 0.0;
         b.tx[c] = k * rx;

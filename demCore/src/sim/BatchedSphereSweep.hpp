@@ -174,7 +174,7 @@ DEM_ALWAYS_INLINE void sweepSphereRowsBody(PairSweep& s, std::size_t begin, std:
         for (unsigned c = 0; c < n; ++c) { // geometry, as in sweepPairsImpl
             const double dist = std::sqrt(dx[c] * dx[c] + dy[c] * dy[c] + dz[c] * dz[c]);
             const double rs = ri[c] + rj[c];
-            const bool apart = dist > 0.0;                  // else coincident centres: normal +z
+            const bool apart = quietGreater(dist, 0.0);     // else coincident centres: normal +z
             const double inv0 = 1.0 / (apart ? dist : 1.0); // (unconditional: see ContactBatch)
             const double inv = apart ? inv0 : 0.0;
             const double nx = dx[c] * inv, ny = dy[c] * inv, nz = apart ? dz[c] * inv : 1.0;
@@ -197,7 +197,7 @@ DEM_ALWAYS_INLINE void sweepSphereRowsBody(PairSweep& s, std::size_t begin, std:
             b.effMass[c] = mi[c] * mj[c] / (mi[c] + mj[c]);
             armI[c] = ai;
             armJ[c] = aj;
-            frac[c] = ov / (2.0 * (ri[c] < rj[c] ? ri[c] : rj[c]));
+            frac[c] = ov / (2.0 * (__builtin_isless(ri[c], rj[c]) ? ri[c] : rj[c]));
         }
         law->computeBatch(b, s.dt);
         for (unsigned c = 0; c < n; ++c) { // scatter, in list order
