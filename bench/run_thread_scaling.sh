@@ -41,7 +41,7 @@ for ((r = 1; r <= REPEAT; r++)); do
         cp "$DIR/restart/$START" "$WORK/restart/"
         echo "$START" > "$WORK/restart/latest"
         ( cd "$WORK" && OMP_NUM_THREADS=$t "$DEMRUN" . -threads "$t" -restart > "run.$t.$r.log" 2>&1 ) ||
-            die "demRun failed: see $WORK/run.$t.$r.log"
+            { tail -n 20 "$WORK/run.$t.$r.log" >&2; die "demRun failed (its log above; the scratch copy is removed)"; }
         ps=$(awk '/wall time/ {gsub(/[(,]/, ""); print $7}' "$WORK/run.$t.$r.log")
         [[ -n $ps ]] || die "no 'wall time' in $WORK/run.$t.$r.log"
         ALL[$t]+="$ps "

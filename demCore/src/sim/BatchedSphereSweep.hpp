@@ -265,14 +265,8 @@ template <class Law> void sweepSpheresBatched(PairSweep& s) {
     const auto nt = static_cast<std::size_t>(omp_get_num_threads());
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
     auto rowAt = [&](std::size_t u) { // first row of block u
-        if (u == 0) return std::size_t{0};
+        if (u == 0 || s.rows == 0) return std::size_t{0};
         if (u >= nt) return s.rows;
-        if (!s.rowWork) { // by listed pairs
-            const std::uint64_t pairs = s.offset[s.rows];
-            const auto target = static_cast<std::uint32_t>(pairs * u / nt);
-            return static_cast<std::size_t>(std::lower_bound(s.offset, s.offset + s.rows, target) -
-                                            s.offset);
-        }
         const std::uint64_t target = s.rowWork[s.rows] * u / nt;
         return static_cast<std::size_t>(std::lower_bound(s.rowWork, s.rowWork + s.rows, target) -
                                         s.rowWork);

@@ -117,7 +117,7 @@ struct PairSweep {
     double travel = 0.0;
     ShapeContactSettings shapeSettings{};
     /// NeighbourList::rowWork (rows + 1 entries): how the batched loop splits the rows among
-    /// threads; nullptr: by listed pairs
+    /// threads
     const std::uint64_t* rowWork = nullptr;
 };
 

@@ -322,9 +322,9 @@ void Simulation::pairContacts() {
                         tl.counter,
                         nlist_.contactHints().empty() ? nullptr : nlist_.contactHints().data(),
                         nlist_.hintTravel()};
-        if (nlist_.rowWork().size() == off.size()) sweep.rowWork = nlist_.rowWork().data();
+        sweep.rowWork = nlist_.rowWork().data(); // built with the offsets, one entry each
         kernel_(sweep);
-        // implicit barrier at the end of the kernel's loop: all buffers complete; sum them
+        // every kernel ends in a barrier (its loop's, or its own): all buffers complete; sum them
         if (nThreads > 1) {
 #pragma omp for schedule(static)
             for (std::size_t i = 0; i < n; ++i)
