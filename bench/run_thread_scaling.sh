@@ -8,7 +8,9 @@
 # run_liggghts_compare.sh run: its settle restart (step SETTLE_STEPS) is the start of every timed
 # run here. Each run is `demRun . -threads T -restart` for the comparison's timed steps, in a
 # scratch copy, the thread counts alternating, REPEAT (default 3) times. Prints particle-steps/s
-# of each run and the speed-up of each thread count's fastest run over one thread's fastest.
+# of each run, the speed-up of each thread count's fastest run over the first count's fastest,
+# and the median over the repeats of the speed-up within a repeat (runs next to each other in
+# time share the machine's state, which on a shared virtual machine drifts by tens of per cent).
 # Environment: DEMRUN (default <repo>/build/demCore/demRun), REPEAT, SETTLE_STEPS (5000).
 set -euo pipefail
 
@@ -53,8 +55,14 @@ done
 
 echo "demRun: $DEMRUN"
 echo "bed: $DIR (timed phase from step $SETTLE_STEPS), $REPEAT run(s) per thread count"
-printf '%8s  %-44s  %s\n' threads "particle-steps/s (each run)" "speed-up (fastest)"
+printf '%8s  %-44s  %-18s  %s\n' threads "particle-steps/s (each run)" "speed-up (fastest)" \
+    "speed-up (median of repeats)"
 for t in "${THREADS[@]}"; do
-    printf '%8s  %-44s  %.2f\n' "$t" "${ALL[$t]}" \
-        "$(awk -v a="${BEST[$t]}" -v b="${BEST[${THREADS[0]}]}" 'BEGIN {print a / b}')"
+    paired=$(awk -v a="${ALL[$t]}" -v b="${ALL[${THREADS[0]}]}" 'BEGIN {
+        n = split(a, x, " "); split(b, y, " ")
+        for (i = 1; i <= n; ++i) r[i] = x[i] / y[i]
+        for (i = 1; i <= n; ++i) for (j = i + 1; j <= n; ++j) if (r[j] < r[i]) { s = r[i]; r[i] = r[j]; r[j] = s }
+        print (n % 2) ? r[(n + 1) / 2] : 0.5 * (r[n / 2] + r[n / 2 + 1]) }')
+    printf '%8s  %-44s  %-18.2f  %.2f\n' "$t" "${ALL[$t]}" \
+        "$(awk -v a="${BEST[$t]}" -v b="${BEST[${THREADS[0]}]}" 'BEGIN {print a / b}')" "$paired"
 done

@@ -1,7 +1,8 @@
 // ctest-label: unit
-// Neither the memory order of the particles (periodic spatial sort) nor the number of OpenMP
-// threads changes the dynamics beyond round-off: contact history follows particles by id and
-// keeps its orientation, wall history moves with its particle.
+// The memory order of the particles (periodic spatial sort) does not change the dynamics beyond
+// round-off: contact history follows particles by id and keeps its orientation, wall history
+// moves with its particle. The number of OpenMP threads changes nothing at all: every load is
+// summed in one order whichever thread computed it (Simulation::pairContacts).
 #include "TestSupport.hpp"
 
 #include "creation/ParticleCreation.hpp"
@@ -17,7 +18,8 @@ namespace {
 
 /// A frictional, rolling-resistant gas in a box under gravity, run for `steps`; returns each
 /// particle's final position by id.
-std::map<ParticleId, Vec3> run(std::int64_t sortInterval, int threads, int steps) {
+std::map<ParticleId, Vec3> run(std::int64_t sortInterval, int threads, int steps,
+                               bool energyBooks = false) {
     auto s = demtest::makeSim(2500.0);
     demtest::setLinearLaw(*s, 1e4, 0.7, 0.5, 0.02);
     demtest::fillBoxedGas(*s, 0.04, {{0.004, 200}}, 9, 0.5);
@@ -25,7 +27,9 @@ std::map<ParticleId, Vec3> run(std::int64_t sortInterval, int threads, int steps
     s->dt = s->minCollisionTime(1.0) / 30;
     s->skin = 0.0002; // rebuild (and with sortInterval 1, re-order) often
     s->sortInterval = sortInterval;
-    s->minParticlesPerThread = 1; // 200 particles: use every thread asked for
+    s->minParticlesPerThread = 1;         // 200 particles: use every thread asked for
+    s->neighbourList().rowsPerBlock = 16; // a dozen blocks for the threads to share
+    s->trackEnergy = energyBooks;         // the scalar pair loop instead of the batched one
     const int before = omp_get_max_threads();
     omp_set_num_threads(threads);
     s->initialise();
@@ -61,7 +65,15 @@ TEST(Ordering, SpatialSortDoesNotChangeDynamics) {
 }
 
 TEST(Ordering, ThreadCountDoesNotChangeDynamics) {
-    const auto one = run(1000, 1, 3000);
-    const auto two = run(1000, 2, 3000);
-    EXPECT_LT(maxDifference(one, two), 1e-9);
+    // bit for bit, over thousands of steps of a chaotic gas that would amplify any difference in
+    // the order of a sum: the batched pair loop (blocks handed out as threads come free) and the
+    // scalar loop of runs with energy books
+    for (const bool books : {false, true}) {
+        const auto one = run(1000, 1, 3000, books);
+        for (const int threads : {2, 3}) {
+            const auto more = run(1000, threads, 3000, books);
+            EXPECT_EQ(maxDifference(one, more), 0.0)
+                << threads << " threads, energy books " << books;
+        }
+    }
 }

@@ -8,6 +8,7 @@
 #include "sim/BatchedSphereSweep.hpp"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <random>
 
@@ -129,8 +130,10 @@ namespace {
 /// A jammed lattice: 9^3 spheres 4 mm apart with radii 2 mm +- 2 %, so that about half the
 /// neighbours overlap, with random velocities and spins, in a box; the law of makeLaw (rolling
 /// friction on). Over a thousand contacts at once, rolling, sticking and sliding.
-std::unique_ptr<Simulation> jammedLattice(bool energy, bool hertz) {
+std::unique_ptr<Simulation> jammedLattice(bool energy, bool hertz, std::size_t rowsPerBlock = 512) {
     auto s = demtest::makeSim(2500.0, hertz ? 5e7 : 0.0);
+    s->neighbourList().rowsPerBlock = rowsPerBlock;
+    s->minParticlesPerThread = 1;
     s->setLaw(0, 0, makeLaw(hertz));
     s->setLaw(0, 1, makeLaw(hertz));
     const double a = 0.004;
@@ -251,3 +254,33 @@ TEST(SphereOrientation, OffLeavesTheDynamicsAndKeepsTheStartOrientation) {
     }
     EXPECT_GT(turned, on->particles.size() / 2); // started with spins of tens of rad/s
 }
+
+// The pair loop's loads are summed block by block into windows, and the windows into the
+// particles in block order, whichever thread ran a block: a dense, spinning lattice (thousands of
+// contacts, each particle's loads from several blocks) runs the same to the last bit on 1, 2 and
+// 3 threads, with the batched loop (blocks handed out as threads come free) and with the scalar
+// loop of runs with energy books.
+class ThreadCount : public ::testing::TestWithParam<bool> {};
+
+TEST_P(ThreadCount, JammedLatticeRunsTheSameToTheLastBit) {
+    const bool energy = GetParam();
+    const int before = omp_get_max_threads();
+    std::vector<std::unique_ptr<Simulation>> sims;
+    for (const int threads : {1, 2, 3}) {
+        omp_set_num_threads(threads);
+        sims.push_back(jammedLattice(energy, false, 32));
+        for (int k = 0; k < 400; ++k)
+            sims.back()->step();
+    }
+    omp_set_num_threads(before);
+    ASSERT_GT(sims[0]->contactStats().contacts, 1000u);
+    ASSERT_GE(sims[0]->neighbourList().rowBlocks().size(), 4u);
+    for (std::size_t t = 1; t < sims.size(); ++t) {
+        EXPECT_EQ(sims[0]->particles.x, sims[t]->particles.x) << t + 1 << " threads";
+        EXPECT_EQ(sims[0]->particles.omega, sims[t]->particles.omega) << t + 1 << " threads";
+        EXPECT_EQ(sims[0]->particles.force, sims[t]->particles.force) << t + 1 << " threads";
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Loops, ThreadCount, ::testing::Bool(),
+                         [](const auto& info) { return info.param ? "scalar" : "batched"; });

@@ -120,6 +120,8 @@ void NeighbourList::buildPairs(const ParticleStore& p, const std::vector<Vec3>& 
     offset_.assign(n + 1, 0);
     rowWork_.assign(n + 1, 0);
     neighbour_.clear();
+    blocks_.clear();
+    haloSize_ = 0;
     if (n == 0) return;
 
     Vec3 lo = pos[0], hi = pos[0];
@@ -231,14 +233,67 @@ void NeighbourList::buildPairs(const ParticleStore& p, const std::vector<Vec3>& 
         offset_[i + 1] = static_cast<std::uint32_t>(neighbour_.size());
         rowWork_[i + 1] = rowWork_[i] + (offset_[i + 1] - offset_[i]) + kTouchWork * touching;
     }
+    cutBlocks(n);
 }
 
-bool NeighbourList::needsRebuild(const ParticleStore& p) const {
+void NeighbourList::cutBlocks(std::size_t rows) {
+    blocks_.clear();
+    haloSize_ = 0;
+    if (rows == 0) return;
+    std::size_t nb =
+        std::clamp<std::size_t>(rows / std::max<std::size_t>(1, rowsPerBlock), 1, kMaxBlocks);
+    const std::uint64_t total = rowWork_[rows];
+    for (;;) {
+        blocks_.clear();
+        std::size_t halo = 0, begin = 0;
+        for (std::size_t u = 1; u <= nb; ++u) {
+            // the first row at which the work done reaches u/nb of the whole
+            std::size_t end = u == nb
+                                  ? rows
+                                  : static_cast<std::size_t>(
+                                        std::lower_bound(rowWork_.begin(), rowWork_.begin() + rows,
+                                                         total * u / nb) -
+                                        rowWork_.begin());
+            end = std::max(end, begin);
+            if (end == begin) continue;
+            RowBlock b;
+            b.begin = static_cast<std::uint32_t>(begin);
+            b.end = static_cast<std::uint32_t>(end);
+            std::uint32_t lo = b.begin, hi = b.end;
+            for (std::uint32_t k = offset_[begin]; k < offset_[end]; ++k) {
+                lo = std::min(lo, neighbour_[k]);
+                hi = std::max(hi, neighbour_[k] + 1);
+            }
+            b.lo = lo;
+            b.hi = hi;
+            b.halo = halo;
+            halo += (b.begin - lo) + (hi - b.end);
+            blocks_.push_back(b);
+            begin = end;
+        }
+        // sorted by place, a block's halo is about one cell layer; scattered, it can be most
+        // of the particles, and fewer blocks keep the buffers bounded
+        if (halo <= rows || nb == 1) {
+            haloSize_ = halo;
+            return;
+        }
+        nb = (nb + 1) / 2;
+    }
+}
+
+bool NeighbourList::needsRebuild(const ParticleStore& p, int threads) const {
     if (xRef_.size() != p.size()) return true;
     const double lim2 = 0.25 * skin_ * skin_;
-    for (std::size_t i = 0; i < p.size(); ++i)
-        if ((p.x[i] - xRef_[i]).squaredNorm() > lim2) return true;
-    return false;
+    const std::size_t n = p.size();
+    const Vec3* x = p.x.data();
+    const Vec3* ref = xRef_.data();
+    // the largest travel, not an early exit: rebuilds are rare, so the whole pass is the
+    // common case, and a max vectorises where a break does not
+    double most = 0.0;
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(max : most)
+    for (std::size_t i = 0; i < n; ++i)
+        most = std::max(most, (x[i] - ref[i]).squaredNorm());
+    return most > lim2;
 }
 
 std::vector<SavedContact> NeighbourList::saveContacts(const ParticleStore& p,

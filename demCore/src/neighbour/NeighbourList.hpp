@@ -24,6 +24,18 @@ struct SavedContact {
     ContactHistory history;
 };
 
+/// A block of consecutive rows of the half list, and the span of particles its pairs load.
+/// The pair loop adds a block's loads on its own rows straight into those particles, and the
+/// rest (its halo: particles [lo, begin) and [end, hi)) into a buffer of the block's own; the
+/// halos are then added into the particles in block order (Simulation::pairContacts). Which
+/// thread ran a block then changes no sum, so a run gives the same numbers, to the last bit, on
+/// any number of threads.
+struct RowBlock {
+    std::uint32_t begin = 0, end = 0; ///< rows [begin, end)
+    std::uint32_t lo = 0, hi = 0;     ///< every pair of these rows loads particles in [lo, hi)
+    std::size_t halo = 0;             ///< where its halo starts in the halo buffers
+};
+
 class NeighbourList {
   public:
     /// Builds pairs closer than ri + rj + skin from the current positions; history of pairs that
@@ -33,8 +45,10 @@ class NeighbourList {
     /// Builds from given reference positions (restart: reproduces the list a run had).
     void buildFrom(const ParticleStore& p, const std::vector<Vec3>& refPositions, double skin);
 
-    /// True when some particle moved more than half the skin since the last build.
-    bool needsRebuild(const ParticleStore& p) const;
+    /// True when some particle moved more than half the skin since the last build. Checked on
+    /// `threads` OpenMP threads: it reads every position each step, and a serial pass there
+    /// would cap the threaded speed-up.
+    bool needsRebuild(const ParticleStore& p, int threads = 1) const;
 
     std::size_t nPairs() const { return neighbour_.size(); }
     std::size_t builds() const { return builds_; }
@@ -42,12 +56,24 @@ class NeighbourList {
     // CSR access for the force loop
     const std::vector<std::uint32_t>& offsets() const { return offset_; }
     const std::vector<std::uint32_t>& neighbours() const { return neighbour_; }
-    /// Expected pair-loop work of rows [0, i), for splitting rows among threads: listed pairs
-    /// plus kTouchWork more per pair that touched when the list was built (the weight balanced
-    /// two threads on a settled bed to 3 %, docs/models/neighbourSearch.md). A function of the
-    /// list's reference positions, so a restarted run splits as the run it continues.
+    /// Expected pair-loop work of rows [0, i), for cutting the rows into blocks: listed pairs
+    /// plus kTouchWork more per pair that touched when the list was built
+    /// (docs/models/neighbourSearch.md). A function of the list's reference positions, so a
+    /// restarted run cuts as the run it continues.
     const std::vector<std::uint64_t>& rowWork() const { return rowWork_; }
     static constexpr std::uint64_t kTouchWork = 1;
+    /// The rows cut into blocks of about equal expected work (rowWork), about rowsPerBlock rows
+    /// each; fewer and larger where the particles' order is so scattered that the halos would
+    /// hold more loads than there are particles. A function of the list alone, never of the
+    /// thread count, and rebuilt with it (a restart reproduces it).
+    const std::vector<RowBlock>& rowBlocks() const { return blocks_; }
+    /// Loads (Vec3) the halos of all blocks hold together.
+    std::size_t haloSize() const { return haloSize_; }
+    /// Target rows per block: small enough that threads taking blocks in turn stay balanced,
+    /// large enough that a block's halo is small beside its rows (particles sorted by place
+    /// reach one cell layer ahead). Changes take effect at the next build.
+    std::size_t rowsPerBlock = 512;
+    static constexpr std::size_t kMaxBlocks = 1024;
     std::vector<ContactHistory>& history() { return history_; }
     /// Per pair, what the narrow phase keeps between steps (its last direction, the warm start
     /// of the next step, and how long the pair is known to stay apart). Empty unless some
@@ -72,6 +98,7 @@ class NeighbourList {
 
   private:
     void buildPairs(const ParticleStore& p, const std::vector<Vec3>& pos);
+    void cutBlocks(std::size_t rows);
     /// Moves the history of pairs of the old list onto the same pairs of the new one.
     void carryHistory(const ParticleStore& p, const std::vector<std::uint32_t>& oldOffset,
                       const std::vector<std::uint32_t>& oldNeighbour,
@@ -82,6 +109,8 @@ class NeighbourList {
     std::vector<std::uint32_t> offset_;
     std::vector<std::uint32_t> neighbour_;
     std::vector<std::uint64_t> rowWork_;
+    std::vector<RowBlock> blocks_;
+    std::size_t haloSize_ = 0;
     std::vector<ContactHistory> history_;
     std::vector<NarrowPhaseHint> hint_;
     double hintTravel_ = 0.0;

@@ -7,6 +7,9 @@
 // loads are scattered back in list order. Each row's own loads are still summed over the row and
 // added once, as in the scalar loop.
 //
+// The rows come in the neighbour list's fixed blocks (PairSweep.hpp), which go to threads as
+// they come free.
+//
 // The loop is compiled three times: for any x86-64 (SSE2), for AVX2 and for AVX-512, and the
 // widest the CPU has is picked once at run time. None contracts a multiply and an add into one
 // rounding (the build has -ffp-contract=off), and IEEE rounds every other operation alike in any
@@ -22,6 +25,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 
 namespace dem {
 
@@ -127,8 +131,9 @@ DEM_ALWAYS_INLINE void sweepSphereRowsBody(PairSweep& s, std::size_t begin, std:
     const double* rad = p.radius.data();
     const double* mass = p.mass.data();
     ContactHistory* hist = s.history;
-    Vec3* F = s.force;
+    Vec3* F = s.force; // the particles': the rows are this block's
     Vec3* T = s.torque;
+    PairSweep::BlockTarget& target = s.target;
     ContactStats& stats = s.counter.stats;
 
     SphereContactBatch b;
@@ -216,9 +221,8 @@ DEM_ALWAYS_INLINE void sweepSphereRowsBody(PairSweep& s, std::size_t begin, std:
             // torques: arm x F with both arms along n, so one cross product serves both
             const Vec3 nxf = Vec3(b.nx[c], b.ny[c], b.nz[c]).cross(f);
             Fi += f;
-            F[j] -= f;
+            target.add(j, -f, -(armJ[c] * nxf + roll));
             Ti += -armI[c] * nxf + roll;
-            T[j] -= armJ[c] * nxf + roll;
             hist[lanes.k[c]].tangentialSpring = Vec3(b.sx[c], b.sy[c], b.sz[c]);
         }
         double sumFrac = 0.0, maxFrac = stats.maxOverlap, energy = 0.0;
@@ -257,34 +261,40 @@ sweepSphereRowsAvx512(PairSweep& s, std::size_t begin, std::size_t end) {
 #endif
 
 template <class Law> void sweepSpheresBatched(PairSweep& s) {
-    // This thread's block of rows: blocks of equal expected work (NeighbourList::rowWork:
-    // listed pairs, and more for those that touch), not of equal rows: the particles are sorted
-    // by place, and the rows of a bed's dense bottom hold more touching pairs than those of its
-    // loose top. The split is a function of the list: deterministic for a thread count, and
-    // the same in a restarted run (the list is rebuilt from its reference positions).
+    // Each thread first takes its own share of the blocks, in order (a contiguous stretch of
+    // particles, as the other loops of the step split them, so their data is still in its
+    // cache), then helps with the others' from their far ends. A block is run by whoever
+    // claims it first; the blocks' sums do not depend on who that was (PairSweep.hpp), so this
+    // costs no determinism, and a thread on a slower or busier core simply runs fewer blocks.
+    const BatchIsa isa = batchIsa();
     const auto nt = static_cast<std::size_t>(omp_get_num_threads());
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
-    auto rowAt = [&](std::size_t u) { // first row of block u
-        if (u == 0 || s.rows == 0) return std::size_t{0};
-        if (u >= nt) return s.rows;
-        const std::uint64_t target = s.rowWork[s.rows] * u / nt;
-        return static_cast<std::size_t>(std::lower_bound(s.rowWork, s.rowWork + s.rows, target) -
-                                        s.rowWork);
-    };
-    const std::size_t begin = rowAt(t), end = rowAt(t + 1);
-    switch (batchIsa()) {
+    auto share = [&](std::size_t u) { return s.nBlocks * u / nt; }; // first block of thread u
+    auto run = [&](std::size_t blk) {
+        if (s.claims[blk].exchange(s.stamp, std::memory_order_relaxed) == s.stamp) return;
+        const RowBlock& b = s.blocks[blk];
+        openBlock(s, b);
+        switch (isa) {
 #if defined(__x86_64__) && defined(__GNUC__)
-    case BatchIsa::avx512:
-        sweepSphereRowsAvx512<Law>(s, begin, end);
-        break;
-    case BatchIsa::avx2:
-        sweepSphereRowsAvx2<Law>(s, begin, end);
-        break;
+        case BatchIsa::avx512:
+            sweepSphereRowsAvx512<Law>(s, b.begin, b.end);
+            break;
+        case BatchIsa::avx2:
+            sweepSphereRowsAvx2<Law>(s, b.begin, b.end);
+            break;
 #endif
-    default:
-        sweepSphereRowsGeneric<Law>(s, begin, end);
+        default:
+            sweepSphereRowsGeneric<Law>(s, b.begin, b.end);
+        }
+    };
+    for (std::size_t blk = share(t); blk < share(t + 1); ++blk)
+        run(blk);
+    for (std::size_t u = 1; u < nt; ++u) {
+        const std::size_t other = (t + u) % nt;
+        for (std::size_t blk = share(other + 1); blk-- > share(other);)
+            run(blk);
     }
-#pragma omp barrier // every thread's loads complete before they are summed
+#pragma omp barrier // every halo complete before they are summed
 }
 
 } // namespace detail

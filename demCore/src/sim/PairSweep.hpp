@@ -5,8 +5,12 @@
 // parts of ContactForce vanish when no energy books are kept. sweepPairs<ContactLaw> is the
 // generic loop used when the particle pairs of a case mix law classes.
 //
-// Called from inside an OpenMP parallel region by every thread: the `omp for` splits the rows
-// of the half neighbour list into static blocks. Each thread adds into its own force buffers.
+// Called from inside an OpenMP parallel region by every thread. The rows of the half list come
+// in fixed blocks (NeighbourList::rowBlocks). A block adds the loads of its own rows straight into
+// the particles and those of other particles into a halo buffer of its own, which the caller adds
+// into the particles in block order afterwards: no sum depends on which thread ran which block.
+// This loop hands the blocks out statically (its energy records are then the same per thread every
+// step); the batched loop hands them out as threads come free.
 //
 // Pairs with a non-spherical particle take the convex narrow phase (contact/ShapeContact.hpp)
 // once their bounding spheres meet; that branch is compiled in only when the case has such
@@ -16,9 +20,11 @@
 #include "contact/ContactBatch.hpp"
 #include "contact/ContactLaw.hpp"
 #include "contact/ShapeContact.hpp"
+#include "neighbour/NeighbourList.hpp"
 #include "particles/ParticleStore.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <type_traits>
@@ -105,7 +111,7 @@ struct PairSweep {
     int nTypes;
     double dt;
     bool energy; ///< keep records for the energy books
-    Vec3* force; ///< this thread's buffers
+    Vec3* force; ///< the particles' loads (a block adds its own rows' here, see BlockTarget)
     Vec3* torque;
     ContactCounter& counter;
     /// beside each pair, what the narrow phase keeps between steps
@@ -116,10 +122,43 @@ struct PairSweep {
     /// the travel is below T + G, and is not examined again until then.
     double travel = 0.0;
     ShapeContactSettings shapeSettings{};
-    /// NeighbourList::rowWork (rows + 1 entries): how the batched loop splits the rows among
-    /// threads
-    const std::uint64_t* rowWork = nullptr;
+    /// NeighbourList::rowBlocks, and the halo buffers (NeighbourList::haloSize loads each)
+    const RowBlock* blocks = nullptr;
+    std::size_t nBlocks = 0;
+    Vec3* haloForce = nullptr;
+    Vec3* haloTorque = nullptr;
+    /// one per block: a block is this step's for the thread that swaps `stamp` into it first
+    std::atomic<std::uint64_t>* claims = nullptr;
+    std::uint64_t stamp = 0; ///< this step's, different from every earlier step's
+    /// where the open block's loads go (openBlock)
+    struct BlockTarget {
+        Vec3 *force, *torque;         ///< the particles'
+        Vec3 *haloForce, *haloTorque; ///< the block's halo
+        std::size_t begin, end, lo;   ///< the block's rows, and the first particle it loads
+
+        /// Adds a load of particle j: straight to the particle when it is a row of this block
+        /// (no other block writes there), else to the block's halo, added afterwards.
+        DEM_ALWAYS_INLINE void add(std::size_t j, const Vec3& f, const Vec3& t) {
+            if (j - begin < end - begin) {
+                force[j] += f;
+                torque[j] += t;
+            } else {
+                const std::size_t h = j < begin ? j - lo : begin - lo + (j - end);
+                haloForce[h] += f;
+                haloTorque[h] += t;
+            }
+        }
+    } target{};
 };
+
+/// Makes block b the target of the sweep's loads and empties its halo.
+inline void openBlock(PairSweep& s, const RowBlock& b) {
+    const std::size_t n = (b.begin - b.lo) + (b.hi - b.end);
+    s.target = {s.force, s.torque, s.haloForce + b.halo, s.haloTorque + b.halo, b.begin,
+                b.end,   b.lo};
+    std::fill(s.target.haloForce, s.target.haloForce + n, Vec3::Zero());
+    std::fill(s.target.haloTorque, s.target.haloTorque + n, Vec3::Zero());
+}
 
 namespace detail {
 
@@ -175,9 +214,8 @@ void shapedPair(PairSweep& s, std::uint32_t i, std::uint32_t j, std::uint32_t k,
     g.effMass = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
     const ContactForce f = evaluateLaw(law, g, s.history[k], s.dt);
     Fi += f.force;
-    s.force[j] -= f.force;
+    s.target.add(j, -f.force, -(aj.cross(f.force) + f.rollingTorque));
     Ti += ai.cross(f.force) + f.rollingTorque;
-    s.torque[j] -= aj.cross(f.force) + f.rollingTorque;
     s.counter.count(g.overlap / (2.0 * std::min(rei, rej)), f);
     if constexpr (Energy)
         s.counter.book(f, {i, static_cast<std::int32_t>(j), ai, aj, f.force, f.normalDamping,
@@ -193,78 +231,82 @@ template <class Law, bool Energy, bool Shapes> void sweepPairsImpl(PairSweep& s)
     const double* mass = p.mass.data();
     const int* type = p.type.data();
     const std::int32_t* shape = p.shape.data();
-    Vec3* F = s.force;
-    Vec3* T = s.torque;
 #pragma omp for schedule(static)
-    for (std::size_t i = 0; i < s.rows; ++i) {
-        const Vec3 xi = x[i], vi = v[i], wi = w[i];
-        const double ri = rad[i], mi = mass[i];
-        const ContactLaw* const* lawRow = s.lawOfTypes + type[i] * s.nTypes;
-        Vec3 Fi = Vec3::Zero(), Ti = Vec3::Zero(); // i's loads, added once after its row
-        // Two passes over the row, a chunk at a time: first pick the pairs that touch (without a
-        // branch: about half the pairs of a dense bed touch, so the branch would mispredict
-        // often), then evaluate those.
-        for (std::uint32_t k0 = s.offset[i]; k0 < s.offset[i + 1]; k0 += kChunk) {
-            const std::uint32_t k1 = std::min<std::uint32_t>(s.offset[i + 1], k0 + kChunk);
-            std::uint32_t touching[kChunk];
-            unsigned m = 0;
-            for (std::uint32_t k = k0; k < k1; ++k) {
-                const double rs = ri + rad[s.neighbour[k]];
-                const bool t = (xi - x[s.neighbour[k]]).squaredNorm() < rs * rs;
-                touching[m] = k;
-                m += t;
-                // apart: the next touch starts fresh (a multiply, not a branch)
-                s.history[k].tangentialSpring *= static_cast<double>(t);
-                if constexpr (Shapes) {
-                    s.hint[k].direction *= static_cast<double>(t);
-                    s.hint[k].clearUntil *= static_cast<double>(t);
-                }
-            }
-            for (unsigned c = 0; c < m; ++c) {
-                const std::uint32_t k = touching[c];
-                const std::uint32_t j = s.neighbour[k];
-                if constexpr (Shapes) {
-                    if (shape[i] >= 0 || shape[j] >= 0) {
-                        shapedPair<Law, Energy>(s, static_cast<std::uint32_t>(i), j, k,
-                                                static_cast<const Law&>(*lawRow[type[j]]), Fi, Ti);
-                        continue;
+    for (std::size_t blk = 0; blk < s.nBlocks; ++blk) {
+        openBlock(s, s.blocks[blk]);
+        Vec3* F = s.force;
+        Vec3* T = s.torque;
+        for (std::size_t i = s.blocks[blk].begin; i < s.blocks[blk].end; ++i) {
+            const Vec3 xi = x[i], vi = v[i], wi = w[i];
+            const double ri = rad[i], mi = mass[i];
+            const ContactLaw* const* lawRow = s.lawOfTypes + type[i] * s.nTypes;
+            Vec3 Fi = Vec3::Zero(), Ti = Vec3::Zero(); // i's loads, added once after its row
+            // Two passes over the row, a chunk at a time: first pick the pairs that touch (without
+            // a branch: about half the pairs of a dense bed touch, so the branch would mispredict
+            // often), then evaluate those.
+            for (std::uint32_t k0 = s.offset[i]; k0 < s.offset[i + 1]; k0 += kChunk) {
+                const std::uint32_t k1 = std::min<std::uint32_t>(s.offset[i + 1], k0 + kChunk);
+                std::uint32_t touching[kChunk];
+                unsigned m = 0;
+                for (std::uint32_t k = k0; k < k1; ++k) {
+                    const double rs = ri + rad[s.neighbour[k]];
+                    const bool t = (xi - x[s.neighbour[k]]).squaredNorm() < rs * rs;
+                    touching[m] = k;
+                    m += t;
+                    // apart: the next touch starts fresh (a multiply, not a branch)
+                    s.history[k].tangentialSpring *= static_cast<double>(t);
+                    if constexpr (Shapes) {
+                        s.hint[k].direction *= static_cast<double>(t);
+                        s.hint[k].clearUntil *= static_cast<double>(t);
                     }
                 }
-                const Vec3 d = xi - x[j];
-                const double rj = rad[j];
-                const double rs = ri + rj;
-                const double dist = std::sqrt(d.squaredNorm());
-                ContactGeometry g;
-                g.normal = dist > 0.0 ? Vec3(d * (1.0 / dist)) : Vec3::UnitZ();
-                g.overlap = rs - dist;
-                // Contact point in the middle of the overlap: arms -ai n from i, +aj n from j. Then
-                // vRel = vi + wi x (-ai n) - vj - wj x (aj n) = vi - vj - (ai wi + aj wj) x n.
-                const double ai = ri - 0.5 * g.overlap, aj = rj - 0.5 * g.overlap;
-                g.vRel = vi - v[j] - (ai * wi + aj * w[j]).cross(g.normal);
-                g.omegaRel = wi - w[j];
-                g.effRadius = ri * rj / rs;
-                g.effMass = mi * mass[j] / (mi + mass[j]);
+                for (unsigned c = 0; c < m; ++c) {
+                    const std::uint32_t k = touching[c];
+                    const std::uint32_t j = s.neighbour[k];
+                    if constexpr (Shapes) {
+                        if (shape[i] >= 0 || shape[j] >= 0) {
+                            shapedPair<Law, Energy>(s, static_cast<std::uint32_t>(i), j, k,
+                                                    static_cast<const Law&>(*lawRow[type[j]]), Fi,
+                                                    Ti);
+                            continue;
+                        }
+                    }
+                    const Vec3 d = xi - x[j];
+                    const double rj = rad[j];
+                    const double rs = ri + rj;
+                    const double dist = std::sqrt(d.squaredNorm());
+                    ContactGeometry g;
+                    g.normal = dist > 0.0 ? Vec3(d * (1.0 / dist)) : Vec3::UnitZ();
+                    g.overlap = rs - dist;
+                    // Contact point in the middle of the overlap: arms -ai n from i, +aj n from j.
+                    // Then vRel = vi + wi x (-ai n) - vj - wj x (aj n) = vi - vj - (ai wi + aj wj)
+                    // x n.
+                    const double ai = ri - 0.5 * g.overlap, aj = rj - 0.5 * g.overlap;
+                    g.vRel = vi - v[j] - (ai * wi + aj * w[j]).cross(g.normal);
+                    g.omegaRel = wi - w[j];
+                    g.effRadius = ri * rj / rs;
+                    g.effMass = mi * mass[j] / (mi + mass[j]);
 
-                const Law& law = static_cast<const Law&>(*lawRow[type[j]]);
-                const ContactForce f = evaluateLaw(law, g, s.history[k], s.dt);
+                    const Law& law = static_cast<const Law&>(*lawRow[type[j]]);
+                    const ContactForce f = evaluateLaw(law, g, s.history[k], s.dt);
 
-                // torques: arm x F with both arms along n, so one cross product serves both
-                const Vec3 nxf = g.normal.cross(f.force);
-                Fi += f.force;
-                F[j] -= f.force;
-                Ti += -ai * nxf + f.rollingTorque;
-                T[j] -= aj * nxf + f.rollingTorque;
+                    // torques: arm x F with both arms along n, so one cross product serves both
+                    const Vec3 nxf = g.normal.cross(f.force);
+                    Fi += f.force;
+                    s.target.add(j, -f.force, -(aj * nxf + f.rollingTorque));
+                    Ti += -ai * nxf + f.rollingTorque;
 
-                s.counter.count(g.overlap / (2.0 * std::min(ri, rj)), f);
-                if constexpr (Energy)
-                    s.counter.book(f, {static_cast<std::uint32_t>(i), static_cast<std::int32_t>(j),
-                                       Vec3(-ai * g.normal), Vec3(aj * g.normal), f.force,
-                                       f.normalDamping, f.tangentialDamping, f.friction,
-                                       f.rollingTorque});
+                    s.counter.count(g.overlap / (2.0 * std::min(ri, rj)), f);
+                    if constexpr (Energy)
+                        s.counter.book(f, {static_cast<std::uint32_t>(i),
+                                           static_cast<std::int32_t>(j), Vec3(-ai * g.normal),
+                                           Vec3(aj * g.normal), f.force, f.normalDamping,
+                                           f.tangentialDamping, f.friction, f.rollingTorque});
+                }
             }
+            F[i] += Fi; // a row of this block: no other block writes there
+            T[i] += Ti;
         }
-        F[i] += Fi;
-        T[i] += Ti;
     }
 }
 

@@ -189,7 +189,7 @@ void Simulation::computeForces() {
         wallSpeed = std::max(wallSpeed, w->surfaceSpeedBound());
     wallTravel_ += dt * wallSpeed;
     if (wallTravel_ > 0.5 * skin) forceRebuild_ = true;
-    if (forceRebuild_ || nlist_.needsRebuild(p)) {
+    if (forceRebuild_ || nlist_.needsRebuild(p, nThreads_)) {
         wallTravel_ = 0.0;
         const auto now = static_cast<std::int64_t>(step_);
         if (sortInterval > 0 && now - lastSortStep_ >= sortInterval) {
@@ -282,9 +282,11 @@ void Simulation::cachePairLaws() {
 }
 
 void Simulation::pairContacts() {
-    // Threads split the rows of the half list into static blocks; a pair's force goes to both
-    // bodies, so every thread but the first adds into its own buffer, summed afterwards in thread
-    // order. The result is deterministic for a given thread count.
+    // The rows of the half list come in the list's fixed blocks. A pair's load goes to both
+    // bodies: on the block's own rows straight into the particles, elsewhere into the block's
+    // halo; the halos are then added into the particles in block order. So every sum has one
+    // order, whatever thread ran a block and however many there are: the result is the same to
+    // the last bit on any thread count.
     ParticleStore& p = particles;
     const std::size_t n = p.size();
     const int nThreads = nThreads_;
@@ -292,22 +294,19 @@ void Simulation::pairContacts() {
     const int nm = static_cast<int>(materials.size());
     if (!kernel_ || lawOfTypes_.size() != static_cast<std::size_t>(nm * nm)) cachePairLaws();
     const auto& off = nlist_.offsets();
+    const std::vector<RowBlock>& blocks = nlist_.rowBlocks();
+    haloForce_.resize(nlist_.haloSize()); // each block empties its own halo
+    haloTorque_.resize(nlist_.haloSize());
+    if (blockClaims_.size() != blocks.size())
+        blockClaims_ = std::vector<std::atomic<std::uint64_t>>(blocks.size());
+    ++claimStamp_;
+    constexpr std::size_t kSumChunk = 4096; // particles summed together
+    const std::size_t nChunks = (n + kSumChunk - 1) / kSumChunk;
 
 #pragma omp parallel num_threads(nThreads)
     {
-        const int t = omp_get_thread_num();
-        ThreadLocal& tl = threadLocal_[t];
+        ThreadLocal& tl = threadLocal_[omp_get_thread_num()];
         tl.counter.clear();
-        Vec3* F = p.force.data();
-        Vec3* T = p.torque.data();
-        if (t > 0) { // zero: fresh, or emptied by the last step's sum below
-            if (tl.force.size() != n) {
-                tl.force.assign(n, Vec3::Zero());
-                tl.torque.assign(n, Vec3::Zero());
-            }
-            F = tl.force.data();
-            T = tl.torque.data();
-        }
         PairSweep sweep{p,
                         off.data(),
                         nlist_.neighbours().data(),
@@ -317,24 +316,43 @@ void Simulation::pairContacts() {
                         nm,
                         dt,
                         trackEnergy,
-                        F,
-                        T,
+                        p.force.data(),
+                        p.torque.data(),
                         tl.counter,
                         nlist_.contactHints().empty() ? nullptr : nlist_.contactHints().data(),
                         nlist_.hintTravel()};
-        sweep.rowWork = nlist_.rowWork().data(); // built with the offsets, one entry each
-        kernel_(sweep);
-        // every kernel ends in a barrier (its loop's, or its own): all buffers complete; sum them
-        if (nThreads > 1) {
+        sweep.blocks = blocks.data();
+        sweep.nBlocks = blocks.size();
+        sweep.haloForce = haloForce_.data();
+        sweep.haloTorque = haloTorque_.data();
+        sweep.claims = blockClaims_.data();
+        sweep.stamp = claimStamp_;
+        kernel_(sweep); // ends in its loop's barrier: every halo complete
 #pragma omp for schedule(static)
-            for (std::size_t i = 0; i < n; ++i)
-                for (int u = 1; u < nThreads; ++u) { // add, and empty for the next step
-                    ThreadLocal& other = threadLocal_[u];
-                    p.force[i] += other.force[i];
-                    p.torque[i] += other.torque[i];
-                    other.force[i].setZero();
-                    other.torque[i].setZero();
+        for (std::size_t c = 0; c < nChunks; ++c) {
+            const std::size_t a = c * kSumChunk, e = std::min(n, a + kSumChunk);
+            for (const RowBlock& b : blocks) {
+                // the halo's two parts: particles [lo, begin), then [end, hi)
+                const Vec3* hf = haloForce_.data() + b.halo;
+                const Vec3* ht = haloTorque_.data() + b.halo;
+                const std::size_t parts[2][3] = {{b.lo, b.begin, 0},
+                                                 {b.end, b.hi, std::size_t{b.begin} - b.lo}};
+                for (const auto& part : parts) {
+                    const std::size_t from = std::max(a, part[0]), to = std::min(e, part[1]);
+                    if (from >= to) continue;
+                    // as plain doubles, which vectorises
+                    static_assert(sizeof(Vec3) == 3 * sizeof(double), "a Vec3 is three doubles");
+                    const std::size_t m = 3 * (to - from), h = part[2] + (from - part[0]);
+                    double* f = p.force[from].data();
+                    double* t = p.torque[from].data();
+                    const double* fh = hf[h].data();
+                    const double* th = ht[h].data();
+                    for (std::size_t c = 0; c < m; ++c) {
+                        f[c] += fh[c];
+                        t[c] += th[c];
+                    }
                 }
+            }
         }
     }
 }

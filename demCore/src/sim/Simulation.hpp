@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -187,12 +188,16 @@ class Simulation {
 
     /// per-thread scratch of the contact loops
     struct ThreadLocal {
-        std::vector<Vec3> force, torque; ///< pair loads of threads > 0, summed afterwards
         std::vector<Vec3> wallForce, wallTorque;
         std::vector<WallSample> wallSamples;
         ContactCounter counter;
     };
     std::vector<ThreadLocal> threadLocal_;
+    /// the pair loop's loads beyond each block's rows (NeighbourList::rowBlocks)
+    std::vector<Vec3> haloForce_, haloTorque_;
+    /// who runs each block this step (PairSweep::claims); the stamp counts the pair loops run
+    std::vector<std::atomic<std::uint64_t>> blockClaims_;
+    std::uint64_t claimStamp_ = 0;
 
     NeighbourList nlist_;
     WallContactList wallList_;
