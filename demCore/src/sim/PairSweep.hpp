@@ -105,8 +105,7 @@ struct PairSweep {
     const ParticleStore& p;
     const std::uint32_t* offset; ///< CSR rows of the half neighbour list
     const std::uint32_t* neighbour;
-    ContactHistory* history; ///< beside each pair
-    std::size_t rows;
+    ContactHistory* history;             ///< beside each pair
     const ContactLaw* const* lawOfTypes; ///< [type_i * nTypes + type_j]
     int nTypes;
     double dt;
@@ -222,7 +221,9 @@ void shapedPair(PairSweep& s, std::uint32_t i, std::uint32_t j, std::uint32_t k,
                            f.tangentialDamping, f.friction, f.rollingTorque});
 }
 
-template <class Law, bool Energy, bool Shapes> void sweepPairsImpl(PairSweep& s) {
+/// Rows [begin, end) of the open block (openBlock).
+template <class Law, bool Energy, bool Shapes>
+void sweepRows(PairSweep& s, std::size_t begin, std::size_t end) {
     const ParticleStore& p = s.p;
     const Vec3* x = p.x.data();
     const Vec3* v = p.v.data();
@@ -231,82 +232,85 @@ template <class Law, bool Energy, bool Shapes> void sweepPairsImpl(PairSweep& s)
     const double* mass = p.mass.data();
     const int* type = p.type.data();
     const std::int32_t* shape = p.shape.data();
+    Vec3* F = s.force;
+    Vec3* T = s.torque;
+    for (std::size_t i = begin; i < end; ++i) {
+        const Vec3 xi = x[i], vi = v[i], wi = w[i];
+        const double ri = rad[i], mi = mass[i];
+        const ContactLaw* const* lawRow = s.lawOfTypes + type[i] * s.nTypes;
+        Vec3 Fi = Vec3::Zero(), Ti = Vec3::Zero(); // i's loads, added once after its row
+        // Two passes over the row, a chunk at a time: first pick the pairs that touch (without
+        // a branch: about half the pairs of a dense bed touch, so the branch would mispredict
+        // often), then evaluate those.
+        for (std::uint32_t k0 = s.offset[i]; k0 < s.offset[i + 1]; k0 += kChunk) {
+            const std::uint32_t k1 = std::min<std::uint32_t>(s.offset[i + 1], k0 + kChunk);
+            std::uint32_t touching[kChunk];
+            unsigned m = 0;
+            for (std::uint32_t k = k0; k < k1; ++k) {
+                const double rs = ri + rad[s.neighbour[k]];
+                const bool t = (xi - x[s.neighbour[k]]).squaredNorm() < rs * rs;
+                touching[m] = k;
+                m += t;
+                // apart: the next touch starts fresh (a multiply, not a branch)
+                s.history[k].tangentialSpring *= static_cast<double>(t);
+                if constexpr (Shapes) {
+                    s.hint[k].direction *= static_cast<double>(t);
+                    s.hint[k].clearUntil *= static_cast<double>(t);
+                }
+            }
+            for (unsigned c = 0; c < m; ++c) {
+                const std::uint32_t k = touching[c];
+                const std::uint32_t j = s.neighbour[k];
+                if constexpr (Shapes) {
+                    if (shape[i] >= 0 || shape[j] >= 0) {
+                        shapedPair<Law, Energy>(s, static_cast<std::uint32_t>(i), j, k,
+                                                static_cast<const Law&>(*lawRow[type[j]]), Fi, Ti);
+                        continue;
+                    }
+                }
+                const Vec3 d = xi - x[j];
+                const double rj = rad[j];
+                const double rs = ri + rj;
+                const double dist = std::sqrt(d.squaredNorm());
+                ContactGeometry g;
+                g.normal = dist > 0.0 ? Vec3(d * (1.0 / dist)) : Vec3::UnitZ();
+                g.overlap = rs - dist;
+                // Contact point in the middle of the overlap: arms -ai n from i, +aj n from j.
+                // Then vRel = vi + wi x (-ai n) - vj - wj x (aj n) = vi - vj - (ai wi + aj wj)
+                // x n.
+                const double ai = ri - 0.5 * g.overlap, aj = rj - 0.5 * g.overlap;
+                g.vRel = vi - v[j] - (ai * wi + aj * w[j]).cross(g.normal);
+                g.omegaRel = wi - w[j];
+                g.effRadius = ri * rj / rs;
+                g.effMass = mi * mass[j] / (mi + mass[j]);
+
+                const Law& law = static_cast<const Law&>(*lawRow[type[j]]);
+                const ContactForce f = evaluateLaw(law, g, s.history[k], s.dt);
+
+                // torques: arm x F with both arms along n, so one cross product serves both
+                const Vec3 nxf = g.normal.cross(f.force);
+                Fi += f.force;
+                s.target.add(j, -f.force, -(aj * nxf + f.rollingTorque));
+                Ti += -ai * nxf + f.rollingTorque;
+
+                s.counter.count(g.overlap / (2.0 * std::min(ri, rj)), f);
+                if constexpr (Energy)
+                    s.counter.book(f, {static_cast<std::uint32_t>(i), static_cast<std::int32_t>(j),
+                                       Vec3(-ai * g.normal), Vec3(aj * g.normal), f.force,
+                                       f.normalDamping, f.tangentialDamping, f.friction,
+                                       f.rollingTorque});
+            }
+        }
+        F[i] += Fi; // a row of this block: no other block writes there
+        T[i] += Ti;
+    }
+}
+
+template <class Law, bool Energy, bool Shapes> void sweepPairsImpl(PairSweep& s) {
 #pragma omp for schedule(static)
     for (std::size_t blk = 0; blk < s.nBlocks; ++blk) {
         openBlock(s, s.blocks[blk]);
-        Vec3* F = s.force;
-        Vec3* T = s.torque;
-        for (std::size_t i = s.blocks[blk].begin; i < s.blocks[blk].end; ++i) {
-            const Vec3 xi = x[i], vi = v[i], wi = w[i];
-            const double ri = rad[i], mi = mass[i];
-            const ContactLaw* const* lawRow = s.lawOfTypes + type[i] * s.nTypes;
-            Vec3 Fi = Vec3::Zero(), Ti = Vec3::Zero(); // i's loads, added once after its row
-            // Two passes over the row, a chunk at a time: first pick the pairs that touch (without
-            // a branch: about half the pairs of a dense bed touch, so the branch would mispredict
-            // often), then evaluate those.
-            for (std::uint32_t k0 = s.offset[i]; k0 < s.offset[i + 1]; k0 += kChunk) {
-                const std::uint32_t k1 = std::min<std::uint32_t>(s.offset[i + 1], k0 + kChunk);
-                std::uint32_t touching[kChunk];
-                unsigned m = 0;
-                for (std::uint32_t k = k0; k < k1; ++k) {
-                    const double rs = ri + rad[s.neighbour[k]];
-                    const bool t = (xi - x[s.neighbour[k]]).squaredNorm() < rs * rs;
-                    touching[m] = k;
-                    m += t;
-                    // apart: the next touch starts fresh (a multiply, not a branch)
-                    s.history[k].tangentialSpring *= static_cast<double>(t);
-                    if constexpr (Shapes) {
-                        s.hint[k].direction *= static_cast<double>(t);
-                        s.hint[k].clearUntil *= static_cast<double>(t);
-                    }
-                }
-                for (unsigned c = 0; c < m; ++c) {
-                    const std::uint32_t k = touching[c];
-                    const std::uint32_t j = s.neighbour[k];
-                    if constexpr (Shapes) {
-                        if (shape[i] >= 0 || shape[j] >= 0) {
-                            shapedPair<Law, Energy>(s, static_cast<std::uint32_t>(i), j, k,
-                                                    static_cast<const Law&>(*lawRow[type[j]]), Fi,
-                                                    Ti);
-                            continue;
-                        }
-                    }
-                    const Vec3 d = xi - x[j];
-                    const double rj = rad[j];
-                    const double rs = ri + rj;
-                    const double dist = std::sqrt(d.squaredNorm());
-                    ContactGeometry g;
-                    g.normal = dist > 0.0 ? Vec3(d * (1.0 / dist)) : Vec3::UnitZ();
-                    g.overlap = rs - dist;
-                    // Contact point in the middle of the overlap: arms -ai n from i, +aj n from j.
-                    // Then vRel = vi + wi x (-ai n) - vj - wj x (aj n) = vi - vj - (ai wi + aj wj)
-                    // x n.
-                    const double ai = ri - 0.5 * g.overlap, aj = rj - 0.5 * g.overlap;
-                    g.vRel = vi - v[j] - (ai * wi + aj * w[j]).cross(g.normal);
-                    g.omegaRel = wi - w[j];
-                    g.effRadius = ri * rj / rs;
-                    g.effMass = mi * mass[j] / (mi + mass[j]);
-
-                    const Law& law = static_cast<const Law&>(*lawRow[type[j]]);
-                    const ContactForce f = evaluateLaw(law, g, s.history[k], s.dt);
-
-                    // torques: arm x F with both arms along n, so one cross product serves both
-                    const Vec3 nxf = g.normal.cross(f.force);
-                    Fi += f.force;
-                    s.target.add(j, -f.force, -(aj * nxf + f.rollingTorque));
-                    Ti += -ai * nxf + f.rollingTorque;
-
-                    s.counter.count(g.overlap / (2.0 * std::min(ri, rj)), f);
-                    if constexpr (Energy)
-                        s.counter.book(f, {static_cast<std::uint32_t>(i),
-                                           static_cast<std::int32_t>(j), Vec3(-ai * g.normal),
-                                           Vec3(aj * g.normal), f.force, f.normalDamping,
-                                           f.tangentialDamping, f.friction, f.rollingTorque});
-                }
-            }
-            F[i] += Fi; // a row of this block: no other block writes there
-            T[i] += Ti;
-        }
+        sweepRows<Law, Energy, Shapes>(s, s.blocks[blk].begin, s.blocks[blk].end);
     }
 }
 

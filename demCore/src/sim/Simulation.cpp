@@ -311,7 +311,6 @@ void Simulation::pairContacts() {
                         off.data(),
                         nlist_.neighbours().data(),
                         nlist_.history().data(),
-                        off.empty() ? 0 : off.size() - 1,
                         lawOfTypes_.data(),
                         nm,
                         dt,
@@ -347,9 +346,9 @@ void Simulation::pairContacts() {
                     double* t = p.torque[from].data();
                     const double* fh = hf[h].data();
                     const double* th = ht[h].data();
-                    for (std::size_t c = 0; c < m; ++c) {
-                        f[c] += fh[c];
-                        t[c] += th[c];
+                    for (std::size_t q = 0; q < m; ++q) {
+                        f[q] += fh[q];
+                        t[q] += th[q];
                     }
                 }
             }
