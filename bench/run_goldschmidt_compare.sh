@@ -1,9 +1,17 @@
 #!/bin/bash
 # Peer benchmark: OpenFOAM's DPMFoam on its own "Goldschmidt" tutorial (24,750 parcels of 2.5 mm,
 # 5400 cells, collisions resolved) against demFoam on the same bed (tutorials/coupled/
-# fluidisedBed: same grains, mesh, air, Young's modulus, fluid step 2e-5 s, and the DEM at
-# DPMFoam's 12 collision sub-steps, 1.667e-6 s), both for SIM simulated seconds from the same
-# start, in the same run. Prints wall seconds per simulated second and the ratio.
+# fluidisedBed: same grains, mesh, air, Young's modulus and fluid step 2e-5 s), both for SIM
+# simulated seconds from the same start, in the same run. Prints wall seconds per simulated
+# second and the ratio.
+#
+# The same time steps: DPMFoam sub-cycles its collisions adaptively (PairSpringSliderDashpot::
+# nSubCycles: the Hertz collision time at the fastest grain's speed over collisionResolutionSteps
+# = 12), and its log says how many sub-cycles each fluid step took ("N move-collide
+# subCycles"). demFoam's DEM then takes the largest N of that log per fluid step (STEPS=
+# overrides it, e.g. STEPS=12 for twelve DEM steps per fluid step whatever DPMFoam took). The
+# fluid's linear solvers and tolerances are DPMFoam's too (GAMG for p, 1e-6; U 1e-5), where the
+# tutorial solves tighter.
 #
 #   bench/run_goldschmidt_compare.sh [SIM=0.005]      (DEMFOAM=build/coupling/demFoam)
 set -eo pipefail
@@ -33,7 +41,22 @@ cd "$work/dem"
 rm -rf postProcessing particles restart constant/polyMesh 0.* [1-9]*
 bash makeGrains.sh constant/grains.txt > /dev/null
 sed -i "s/^endTime .*/endTime         $sim;/; s/^writeInterval .*/writeInterval   $sim;/; s/^deltaT .*/deltaT          2e-5;/" system/controlDict
-sed -i "s/^  stepsPerCollision: 15/  timeStep: 1.6666667e-6   # DPMFoam's 12 collision sub-steps of 2e-5 s/" dem.yaml
+subCycles=$(awk '/move-collide subCycles/ {if ($1 > m) m = $1} END {print m}' "$work/dpm/log.DPMFoam")
+steps=${STEPS:-$subCycles}
+demDt=$(python3 -c "print(2e-5 / $steps)")
+sed -i "s/^  stepsPerCollision: 15/  timeStep: $demDt   # $steps DEM steps per fluid step of 2e-5 s/" dem.yaml
+cat > system/fvSolution <<'EOF_SOLUTION'
+FoamFile { version 2.0; format ascii; class dictionary; location "system"; object fvSolution; }
+// the linear solvers and tolerances of DPMFoam's Goldschmidt tutorial
+solvers
+{
+    p      { solver GAMG; smoother GaussSeidel; tolerance 1e-06; relTol 0.01; }
+    pFinal { solver GAMG; smoother GaussSeidel; tolerance 1e-06; relTol 0; }
+    U      { solver smoothSolver; smoother symGaussSeidel; tolerance 1e-05; relTol 0.1; }
+    UFinal { solver smoothSolver; smoother symGaussSeidel; tolerance 1e-05; relTol 0; }
+}
+PIMPLE { nOuterCorrectors 1; nCorrectors 2; momentumPredictor yes; nNonOrthogonalCorrectors 0; pRefCell 0; pRefValue 0; }
+EOF_SOLUTION
 sed -i "s/particles: {interval: 0.01}/particles: {interval: 1}/" dem.yaml
 # DPMFoam's parcels carry no orientation; neither do the spheres here
 printf '\nintegration: {sphereOrientation: false}\n' >> dem.yaml
@@ -44,7 +67,9 @@ t1=$(date +%s.%N)
 dem=$(echo "($t1 - $t0) / $sim" | bc -l)
 
 printf "Goldschmidt bed, %s s simulated (%s)\n" "$sim" "$(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
-printf "  DPMFoam  %10.0f s per simulated second\n" "$dpm"
+printf "  DPMFoam  %10.0f s per simulated second (collision sub-cycles per fluid step: %s)\n" "$dpm" \
+    "$(awk '/move-collide subCycles/ {n[$1]++} END {for (k in n) printf "%s x%d ", k, n[k]}' "$work/dpm/log.DPMFoam")"
+printf "  demFoam DEM step %s s (%s per fluid step)\n" "$demDt" "$steps"
 printf "  demFoam  %10.0f s per simulated second (%s)\n" "$dem" "$(grep -m1 '^Particles' log.demFoam | xargs)"
 printf "  ratio    %10.1f x\n" "$(echo "$dpm / $dem" | bc -l)"
 echo "  runs in $work"

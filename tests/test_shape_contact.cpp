@@ -110,3 +110,44 @@ TEST(ShapeContact, RandomPairsAgreeWithABruteForceSearch) {
     const reference::PairBatch r = reference::compareRandomPairs(300, 2024, 0.002, 1.0 / 3.0);
     reference::expectAgreement(r);
 }
+
+TEST(ShapeContact, LastStepOnTheModelAgreesWithAnEvaluatedOne) {
+    // persisting contacts: converge a pair, turn and shift one body a little (one bed step's
+    // worth), then warm-start from the old normal with and without the model step
+    std::mt19937_64 rng(31);
+    const double size = 0.002;
+    ShapeContactSettings evaluated;
+    evaluated.modelTolerance = 0.0;
+    int modelSteps = 0, touching = 0;
+    double worstOverlap = 0, worstG = 0, worstPoint = 0;
+    for (int k = 0; k < 300; ++k) {
+        const Superquadric si = randomShape(rng, size), sj = randomShape(rng, size);
+        ContactBody a{Vec3::Zero(), randomRotation(rng), &si, shapeProperties(si).boundingRadius};
+        ContactBody b{Vec3::Zero(), randomRotation(rng), &sj, shapeProperties(sj).boundingRadius};
+        const Vec3 line = randomUnit(rng);
+        const double reach = superquadricSupport(si, a.rotation.transpose() * line).h +
+                             superquadricSupport(sj, -(b.rotation.transpose() * line)).h;
+        b.x = (reach - 0.1 * size) * line;
+        const ShapeContact before = shapeContact(a, b, Vec3::Zero(), evaluated);
+        if (!before.touching) continue;
+        b.rotation = Eigen::AngleAxisd(2e-5, randomUnit(rng)).toRotationMatrix() * b.rotation;
+        b.x += 1e-6 * size * randomUnit(rng);
+        const ShapeContact full = shapeContact(a, b, -before.normal, evaluated);
+        const ShapeContact model = shapeContact(a, b, -before.normal);
+        ASSERT_TRUE(full.touching && model.touching);
+        ++touching;
+        modelSteps += model.modelStep;
+        worstOverlap = std::max(worstOverlap, std::abs(model.overlap - full.overlap) / size);
+        worstG = std::max(worstG, std::abs(PairFunction{a, b}(-model.normal) - full.overlap) / size);
+        if (si.n1 == 2.0 && si.n2 == 2.0 && sj.n1 == 2.0 && sj.n2 == 2.0) // smooth: a sharp point
+            worstPoint = std::max(worstPoint, (model.point - full.point).norm() / size);
+    }
+    std::printf("touching %d, model steps %d, worst overlap %.1e, g at normal %.1e, point %.1e\n",
+                touching, modelSteps, worstOverlap, worstG, worstPoint);
+    EXPECT_GT(touching, 100);
+    EXPECT_GT(modelSteps, touching / 4) << "the model step is taken for most persisting contacts";
+    // the model's errors are of the cube (g) and square (points) of a step below ~1e-5 rad
+    EXPECT_LT(worstOverlap, 1e-12);
+    EXPECT_LT(worstG, 1e-12);
+    EXPECT_LT(worstPoint, 1e-9);
+}

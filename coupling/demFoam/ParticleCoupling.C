@@ -6,6 +6,8 @@
 #include "fvm.H"
 #include "zeroGradientFvPatchFields.H"
 
+#include <algorithm>
+#include <omp.h>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -57,6 +59,7 @@ ParticleCoupling::ParticleCoupling(const fvMesh& mesh, const dictionary& dict, d
     if (interval_ < 1)
         FatalIOErrorInFunction(dict) << "couplingInterval: expected >= 1 fluid steps, got "
                                      << interval_ << exit(FatalIOError);
+    cacheCells();
     const word modelType = dict.getOrDefault<word>("modelType", "A");
     if (modelType != "A")
         FatalIOErrorInFunction(dict) << "modelType: only A (Zhou et al. 2010 set II: -eps grad p "
@@ -68,6 +71,7 @@ ParticleCoupling::ParticleCoupling(const fvMesh& mesh, const dictionary& dict, d
 void ParticleCoupling::map(const volVectorField& U, const volScalarField& nu) {
     const dem::ParticleStore& p = sim_.particles;
     const std::size_t n = p.nOwned();
+    const bool centreOnly = model_ == "centre";
     start_.assign(n + 1, 0);
     shares_.clear();
     K_.assign(n, 0.0);
@@ -75,85 +79,175 @@ void ParticleCoupling::map(const volVectorField& U, const volScalarField& nu) {
     v_.assign(n, dem::Vec3::Zero());
 
     // 1. the cells each particle's volume lies in, as this rank sees them
-    std::vector<dem::Vec3> pts;
-    pts.reserve(model_ == "centre" ? n : n * samples_ * samples_ * samples_);
+    // The sample points: each thread those of its own range of particles into a buffer of its
+    // own, then copied into one list in particle order. The buffers are kept from map to map:
+    // fresh ones of this size cost page faults every time.
+    std::vector<dem::Vec3>& pts = pts_;
+    std::vector<std::size_t>& firstPoint = firstPoint_;
     List<scalar> found(n, 0.0);
-    std::vector<label> cellOfPoint;
-    std::vector<std::size_t> firstPoint(n + 1, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-        volume_[i] = dem::particleVolume(p, i);
-        v_[i] = p.v[i];
-        firstPoint[i] = pts.size();
-        if (model_ == "centre")
-            pts.push_back(p.x[i]);
-        else
-            dem::volumeSamplePoints(p, i, samples_, pts);
+    firstPoint.assign(n + 1, 0);
+    const int nThreads = omp_get_max_threads();
+    threadPoints_.resize(static_cast<std::size_t>(nThreads));
+    threadShares_.resize(static_cast<std::size_t>(nThreads));
+#pragma omp parallel num_threads(nThreads)
+    {
+        const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
+        const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+        const std::size_t begin = n * t / nt, end = n * (t + 1) / nt;
+        // moved out while in use: the buffers' headers side by side in threadPoints_ would
+        // share a cache line between the threads at every push_back
+        std::vector<dem::Vec3> mine = std::move(threadPoints_[t]);
+        mine.clear();
+        for (std::size_t i = begin; i < end; ++i) {
+            volume_[i] = dem::particleVolume(p, i);
+            v_[i] = p.v[i];
+            const std::size_t before = mine.size();
+            if (centreOnly)
+                mine.push_back(p.x[i]);
+            else
+                dem::volumeSamplePoints(p, i, samples_, mine);
+            firstPoint[i + 1] = mine.size() - before; // a count until the prefix sum
+        }
+#pragma omp barrier
+#pragma omp single
+        {
+            for (std::size_t i = 0; i < n; ++i)
+                firstPoint[i + 1] += firstPoint[i];
+            pts.resize(firstPoint[n]);
+        }
+        std::copy(mine.begin(), mine.end(),
+                  pts.begin() + static_cast<std::ptrdiff_t>(firstPoint[begin]));
+        threadPoints_[t] = std::move(mine);
     }
-    firstPoint[n] = pts.size();
+    std::vector<label>& cellOfPoint = cellOfPoint_;
     cellOfPoint.resize(pts.size());
-    // most points lie in the cell of their particle's centre, or next to it, and most centres
-    // in the cell they were in at the last map: search there before the whole mesh
-    std::unordered_map<dem::ParticleId, label> lastCell;
-    lastCell.swap(lastCell_);
-    for (std::size_t i = 0; i < n; ++i) {
-        const auto it = lastCell.find(p.id[i]);
-        const label hint = it == lastCell.end() ? -1 : it->second;
-        const label c0 = locate(toFoam(p.x[i]), hint);
-        if (c0 >= 0) lastCell_.emplace(p.id[i], c0);
-        for (std::size_t k = firstPoint[i]; k < firstPoint[i + 1]; ++k)
-            cellOfPoint[k] = model_ == "centre" ? c0 : locate(toFoam(pts[k]), c0);
+    // Most points lie in the cell of their particle's centre, or next to it, and most centres
+    // in the cell they were in at the last map: that is searched first, on all threads; what
+    // it misses goes to OpenFOAM's search of the whole mesh afterwards, on one thread (its
+    // search tree is built on first use). The last map's centre cells are kept by index with
+    // the ids they were for: the DEM re-orders its store rarely (every sortInterval steps), so
+    // they are almost always still in place; where not, they are found by id.
+    const std::size_t kept = std::min(n, hintId_.size());
+    bool reordered = hintId_.size() > n;
+    for (std::size_t i = 0; i < kept && !reordered; ++i)
+        reordered = hintId_[i] != p.id[i];
+    std::unordered_map<dem::ParticleId, label> byId;
+    if (reordered) {
+        byId.reserve(hintId_.size());
+        for (std::size_t i = 0; i < hintId_.size(); ++i)
+            byId.emplace(hintId_[i], hintCell_[i]);
     }
-    for (std::size_t i = 0; i < n; ++i)
-        for (std::size_t k = firstPoint[i]; k < firstPoint[i + 1]; ++k)
+    auto lastCell = [&](std::size_t i) -> label {
+        if (!reordered) return i < kept ? hintCell_[i] : -1;
+        const auto it = byId.find(p.id[i]); // a read: the map is not changed meanwhile
+        return it == byId.end() ? -1 : it->second;
+    };
+    std::vector<label>& centreCell = centreCell_;
+    centreCell.assign(n, kUnknown);
+#pragma omp parallel for schedule(static) num_threads(nThreads)
+    for (std::size_t i = 0; i < n; ++i) {
+        const label hint = lastCell(i);
+        if (hint < 0) continue;
+        const label c0 = nearCell(toFoam(p.x[i]), hint);
+        centreCell[i] = c0;
+        if (c0 < 0) continue;
+        // a point can only be beyond those faces of c0 that are closer to the centre than the
+        // farthest point (with a margin far above round-off): the others need no test
+        const unsigned close = facesWithin(c0, toFoam(p.x[i]), spread(pts, firstPoint, i, p.x[i]));
+        for (std::size_t k = firstPoint[i]; k < firstPoint[i + 1]; ++k) {
+            const point x = toFoam(pts[k]);
+            cellOfPoint[k] = centreOnly || !beyondAny(x, c0, close) ? c0 : nearCell(x, c0);
+        }
+    }
+    label previous = -1; // the last centre found: the store is in spatial order
+    for (std::size_t i = 0; i < n; ++i) {
+        if (centreCell[i] == kUnknown) {
+            const label own = lastCell(i);
+            centreCell[i] = locate(toFoam(p.x[i]), own >= 0 ? own : previous);
+            for (std::size_t k = firstPoint[i]; k < firstPoint[i + 1]; ++k)
+                cellOfPoint[k] = kUnknown;
+        }
+        if (centreCell[i] >= 0) previous = centreCell[i];
+        for (std::size_t k = firstPoint[i]; k < firstPoint[i + 1]; ++k) {
+            if (cellOfPoint[k] == kUnknown)
+                cellOfPoint[k] = centreOnly ? centreCell[i] : locate(toFoam(pts[k]), centreCell[i]);
             if (cellOfPoint[k] >= 0) found[i] += 1.0;
+        }
+    }
+    // -1 where a centre has left this rank's cells: searched afresh next time
+    hintId_.assign(p.id.begin(), p.id.begin() + static_cast<std::ptrdiff_t>(n));
+    hintCell_ = centreCell;
     // a particle's points may lie on several ranks: weights are shares of all found points
     Pstream::listCombineGather(found, plusEqOp<scalar>());
     Pstream::listCombineScatter(found);
 
-    // 2. weights, and the fluid state at each particle (summed over ranks)
-    List<scalar> epsAt(n, 0.0), nuAt(n, 0.0);
-    List<vector> UAt(n, Zero);
+    // 2. weights: each thread's particles in a list of their own, joined in particle order
     solid_ = 0.0;
     mapped_ = 0, lost_ = 0;
     particleVolume_ = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        start_[i] = static_cast<label>(shares_.size());
-        particleVolume_ += volume_[i];
-        if (found[i] == 0) continue;
-        const scalar w = 1.0 / found[i];
-        // a sub-point stands for a small cube of the particle, of side h (the lattice spacing):
-        // the part of that cube beyond a face of its cell goes to the cell across, so the
-        // mapped volume moves continuously as a particle crosses a face instead of jumping
-        const double h = model_ == "centre" ? 0.0 : samplePitch(p, i);
-        for (std::size_t k = firstPoint[i]; k < firstPoint[i + 1]; ++k) {
-            const label c = cellOfPoint[k];
-            if (c < 0) continue;
-            scalar own = w;
-            if (h > 0) {
-                const point x = toFoam(pts[k]);
-                for (const label f : mesh_.cells()[c]) {
-                    const bool mine = mesh_.faceOwner()[f] == c;
-                    // a boundary face (wall, or another rank's cells): the cube stays here
-                    if (f >= mesh_.nInternalFaces()) continue;
-                    const vector nf =
-                        (mine ? 1.0 : -1.0) * mesh_.faceAreas()[f] / mag(mesh_.faceAreas()[f]);
-                    const scalar inside = (mesh_.faceCentres()[f] - x) & nf; // >= 0
-                    if (inside >= 0.5 * h) continue;
-                    const scalar beyond = w * min(0.5, max(0.0, 0.5 - inside / h));
-                    if (beyond <= 0) continue;
-                    const label other = mine ? mesh_.faceNeighbour()[f] : mesh_.faceOwner()[f];
-                    addShare(i, other, beyond);
-                    own -= beyond;
+    for (std::vector<Share>& b : threadShares_)
+        b.clear(); // joined below whether or not its thread ran
+#pragma omp parallel num_threads(nThreads)
+    {
+        const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+        std::vector<Share> mine = std::move(threadShares_[t]); // as threadPoints_ above
+        mine.clear();
+#pragma omp for schedule(static) nowait
+        for (std::size_t i = 0; i < n; ++i) {
+            // start_ holds the share count of each particle until the join
+            const std::size_t first = mine.size();
+            if (found[i] == 0) continue;
+            const scalar w = 1.0 / found[i];
+            // a sub-point stands for a small cube of the particle, of side h (the lattice
+            // spacing): the part of that cube beyond a face of its cell goes to the cell
+            // across, so the mapped volume moves continuously as a particle crosses a face
+            // instead of jumping
+            const double h = centreOnly ? 0.0 : samplePitch(p, i);
+            // the faces of the centre's cell that no sub-cube in that cell can reach (the
+            // centre farther from them than its farthest point and half a cube, with a margin
+            // far above round-off): skipped, which gives the same shares as testing them
+            const label c0 = centreCell[i];
+            const unsigned reach =
+                h > 0 && c0 >= 0
+                    ? facesWithin(c0, toFoam(p.x[i]), spread(pts, firstPoint, i, p.x[i]) + 0.5 * h)
+                    : ~0u;
+            for (std::size_t k = firstPoint[i]; k < firstPoint[i + 1]; ++k) {
+                const label c = cellOfPoint[k];
+                if (c < 0) continue;
+                scalar own = w;
+                if (h > 0) {
+                    const point x = toFoam(pts[k]);
+                    const unsigned mask = c == c0 ? reach : ~0u;
+                    for (label f = planeStart_[c]; f < planeStart_[c + 1]; ++f) {
+                        const FacePlane& face = planes_[f];
+                        // a boundary face (wall, or another rank's cells): the cube stays here
+                        if (face.other < 0) continue;
+                        const label slot = f - planeStart_[c];
+                        if (slot < 32 && !((mask >> slot) & 1u)) continue;
+                        const scalar inside = (face.centre - x) & face.normal; // >= 0
+                        if (inside >= 0.5 * h) continue;
+                        const scalar beyond = w * min(0.5, max(0.0, 0.5 - inside / h));
+                        if (beyond <= 0) continue;
+                        addShare(mine, first, face.other, beyond);
+                        own -= beyond;
+                    }
                 }
+                addShare(mine, first, c, own);
             }
-            addShare(i, c, own);
+            start_[i + 1] = static_cast<label>(mine.size() - first);
         }
-        for (label s = start_[i]; s < static_cast<label>(shares_.size()); ++s)
-            solid_[shares_[s].cell] += shares_[s].weight * volume_[i];
+        threadShares_[t] = std::move(mine);
     }
-    start_[n] = static_cast<label>(shares_.size());
+    for (std::size_t i = 0; i < n; ++i)
+        start_[i + 1] += start_[i];
+    shares_.reserve(static_cast<std::size_t>(start_[n]));
+    for (const std::vector<Share>& t : threadShares_)
+        shares_.insert(shares_.end(), t.begin(), t.end());
     inMesh_.assign(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
+        particleVolume_ += volume_[i];
+        for (label s = start_[i]; s < start_[i + 1]; ++s)
+            solid_[shares_[s].cell] += shares_[s].weight * volume_[i];
         inMesh_[i] = found[i] > 0;
         if (inMesh_[i])
             ++mapped_;
@@ -168,6 +262,10 @@ void ParticleCoupling::map(const volVectorField& U, const volScalarField& nu) {
         if (model_ == "smoothed") smooth(s);
         eps = max(1.0 - s, alphaMin_);
     }
+    // the fluid state at each particle (summed over ranks)
+    List<scalar> epsAt(n, 0.0), nuAt(n, 0.0);
+    List<vector> UAt(n, Zero);
+#pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
         for (label s = start_[i]; s < start_[i + 1]; ++s) {
             const Share& sh = shares_[s];
@@ -183,9 +281,7 @@ void ParticleCoupling::map(const volVectorField& U, const volScalarField& nu) {
     Pstream::listCombineScatter(nuAt);
 
     // 3. each particle's exchange coefficient, the same on every rank
-    KslV_ = 0.0;
-    KvV_ = Zero;
-    shortestRelaxation_ = GREAT;
+#pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
         if (found[i] == 0) continue;
         DragInput in;
@@ -195,6 +291,11 @@ void ParticleCoupling::map(const volVectorField& U, const volScalarField& nu) {
         in.rho = rho_;
         in.mu = rho_ * nuAt[i];
         K_[i] = drag_->coefficient(in);
+    }
+    KslV_ = 0.0;
+    KvV_ = Zero;
+    shortestRelaxation_ = GREAT;
+    for (std::size_t i = 0; i < n; ++i) {
         if (K_[i] > 0) shortestRelaxation_ = std::min(shortestRelaxation_, p.mass[i] / K_[i]);
         for (label s = start_[i]; s < start_[i + 1]; ++s) {
             const Share& sh = shares_[s];
@@ -216,14 +317,15 @@ void ParticleCoupling::checkRelaxation(scalar interval) {
                       << "; lower deltaT or couplingInterval (said once)" << endl;
 }
 
-void ParticleCoupling::addShare(std::size_t i, label cell, scalar w) {
+void ParticleCoupling::addShare(std::vector<Share>& shares, std::size_t first, label cell,
+                                scalar w) {
     // a particle has few cells: a linear search of its own shares keeps one per cell
-    for (label s = start_[i]; s < static_cast<label>(shares_.size()); ++s)
-        if (shares_[s].cell == cell) {
-            shares_[s].weight += w;
+    for (std::size_t s = first; s < shares.size(); ++s)
+        if (shares[s].cell == cell) {
+            shares[s].weight += w;
             return;
         }
-    shares_.push_back({cell, w});
+    shares.push_back({cell, w});
 }
 
 double ParticleCoupling::samplePitch(const dem::ParticleStore& p, std::size_t i) const {
@@ -233,18 +335,100 @@ double ParticleCoupling::samplePitch(const dem::ParticleStore& p, std::size_t i)
     return 2.0 * half / double(samples_);
 }
 
-label ParticleCoupling::locate(const point& x, label hint) const {
+void ParticleCoupling::cacheCells() {
+    const cellList& cells = mesh_.cells();
+    const labelList& owner = mesh_.faceOwner();
+    const labelList& neighbour = mesh_.faceNeighbour();
+    const vectorField& Sf = mesh_.faceAreas();
+    const vectorField& Cf = mesh_.faceCentres();
+    const label nInternal = mesh_.nInternalFaces();
+    planeStart_.assign(1, 0);
+    planes_.clear();
+    nearStart_.assign(1, 0);
+    near_.clear();
+    std::vector<label> seen(cells.size(), -1);
+    forAll(cells, c) {
+        for (const label f : cells[c]) {
+            const bool mine = owner[f] == c;
+            const label other = f < nInternal ? (mine ? neighbour[f] : owner[f]) : -1;
+            // the normal as the spill of the divided model had it from the mesh
+            planes_.push_back({Cf[f], mine ? Sf[f] : vector(-Sf[f]),
+                               (mine ? 1.0 : -1.0) * Sf[f] / mag(Sf[f]), other});
+        }
+        planeStart_.push_back(static_cast<label>(planes_.size()));
+        // every cell touching c (a point within a grain of c's centre is in c or in one of
+        // them): across faces first, then across edges and corners
+        seen[c] = c;
+        for (const label n : mesh_.cellCells()[c])
+            if (seen[n] != c) seen[n] = c, near_.push_back(n);
+        for (const label pt : mesh_.cellPoints()[c])
+            for (const label n : mesh_.pointCells()[pt])
+                if (seen[n] != c) seen[n] = c, near_.push_back(n);
+        nearStart_.push_back(static_cast<label>(near_.size()));
+    }
+}
+
+double ParticleCoupling::spread(const std::vector<dem::Vec3>& pts,
+                                const std::vector<std::size_t>& first, std::size_t i,
+                                const dem::Vec3& centre) {
+    double r2 = 0.0;
+    for (std::size_t k = first[i]; k < first[i + 1]; ++k)
+        r2 = std::max(r2, (pts[k] - centre).squaredNorm());
+    return std::sqrt(r2);
+}
+
+unsigned ParticleCoupling::facesWithin(label c, const point& x, scalar r) const {
+    const label nFaces = planeStart_[c + 1] - planeStart_[c];
+    if (nFaces > 32) return ~0u;
+    const scalar reach = r * (1 + 1e-6) + 1e-9 * r;
+    unsigned mask = 0;
+    for (label f = 0; f < nFaces; ++f) {
+        const FacePlane& face = planes_[planeStart_[c] + f];
+        if (((face.centre - x) & face.normal) < reach) mask |= 1u << f;
+    }
+    return mask;
+}
+
+bool ParticleCoupling::beyondAny(const point& x, label c, unsigned faces) const {
+    const label nFaces = planeStart_[c + 1] - planeStart_[c];
+    for (label f = 0; f < nFaces; ++f) {
+        if (f < 32 && !((faces >> f) & 1u)) continue;
+        const FacePlane& face = planes_[planeStart_[c] + f];
+        if ((face.area & (x - face.centre)) > 0) return true;
+    }
+    return false;
+}
+
+label ParticleCoupling::faceBeyond(const point& x, label c) const {
+    for (label f = planeStart_[c]; f < planeStart_[c + 1]; ++f)
+        if ((planes_[f].area & (x - planes_[f].centre)) > 0) return f;
+    return -1;
+}
+
+bool ParticleCoupling::inCell(const point& x, label c) const {
+    return faceBeyond(x, c) < 0;
+}
+
+label ParticleCoupling::nearCell(const point& x, label hint) const {
     // face planes: exact for the convex cells of block and hex-dominant meshes, and a tenth
-    // of the cost of the tet decomposition; the full search decides the rest
+    // of the cost of the tet decomposition. First a walk: across the first face x is beyond,
+    // a few times (a point next to its hint is found in one to three steps), then every cell
+    // around the hint.
+    label c = hint;
+    for (int hop = 0; hop < 4 && c >= 0; ++hop) {
+        const label out = faceBeyond(x, c);
+        if (out < 0) return c;
+        c = planes_[out].other;
+    }
+    for (label k = nearStart_[hint]; k < nearStart_[hint + 1]; ++k)
+        if (inCell(x, near_[k])) return near_[k];
+    return kUnknown;
+}
+
+label ParticleCoupling::locate(const point& x, label hint) const {
     if (hint >= 0) {
-        if (mesh_.pointInCell(x, hint, polyMesh::FACE_PLANES)) return hint;
-        const labelList& ring = mesh_.cellCells()[hint];
-        for (const label c : ring)
-            if (mesh_.pointInCell(x, c, polyMesh::FACE_PLANES)) return c;
-        // across an edge or a corner of the hint: the neighbours' neighbours
-        for (const label n : ring)
-            for (const label c : mesh_.cellCells()[n])
-                if (c != hint && mesh_.pointInCell(x, c, polyMesh::FACE_PLANES)) return c;
+        const label c = nearCell(x, hint);
+        if (c != kUnknown) return c;
     }
     return mesh_.findCell(x);
 }
@@ -287,16 +471,18 @@ void ParticleCoupling::giveLoads(const volVectorField& U, const volScalarField& 
                              << exit(FatalError);
     // the pressure gradient from the face gradients, as the fluid's momentum takes it
     const volVectorField gradP(fvc::reconstruct(fvc::snGrad(p) * mesh_.magSf()));
-    tmp<volVectorField> viscous;
-    if (viscousForce_) viscous = fvc::laplacian(nuEff, U);
+    tmp<volVectorField> viscousTmp;
+    if (viscousForce_) viscousTmp = fvc::laplacian(nuEff, U);
+    const volVectorField* viscous = viscousForce_ ? &viscousTmp() : nullptr;
     // the drag (kept apart for the conservation check) and the other fluid forces, per share
     List<vector> drag(n, Zero), force(n, Zero);
+#pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
         for (label s = start_[i]; s < start_[i + 1]; ++s) {
             const Share& sh = shares_[s];
             drag[i] += sh.weight * K_[i] * (U[sh.cell] - toFoam(v_[i]));
             if (pressureForce_) force[i] -= sh.weight * rho_ * volume_[i] * gradP[sh.cell];
-            if (viscousForce_) force[i] += sh.weight * rho_ * volume_[i] * viscous()[sh.cell];
+            if (viscous) force[i] += sh.weight * rho_ * volume_[i] * (*viscous)[sh.cell];
         }
     }
     for (List<vector>* l : {&drag, &force}) {

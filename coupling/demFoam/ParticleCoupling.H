@@ -82,13 +82,48 @@ class ParticleCoupling {
         Foam::scalar weight;
     };
     void smooth(Foam::scalarField& solid) const;
-    /// Adds weight w of particle i's volume to cell (merging with its share there).
-    void addShare(std::size_t i, Foam::label cell, Foam::scalar w);
+    /// Adds weight w of a particle's volume to cell, merging with its share there (its shares
+    /// are shares[first, end)).
+    static void addShare(std::vector<Share>& shares, std::size_t first, Foam::label cell,
+                         Foam::scalar w);
     /// Spacing of particle i's sample lattice (FluidCoupling.hpp: volumeSamplePoints).
     double samplePitch(const dem::ParticleStore& p, std::size_t i) const;
-    /// The cell holding x (-1: none on this rank), searched from `hint` and its neighbours
-    /// first.
+    /// The cell holding x (-1: none on this rank), searched from `hint` and the cells that
+    /// share a vertex with it first.
     Foam::label locate(const Foam::point& x, Foam::label hint) const;
+    /// The cell holding x among `hint` (>= 0) and the cells sharing a vertex with it, else
+    /// kUnknown. Reads only this object's own arrays, so threads may call it together.
+    Foam::label nearCell(const Foam::point& x, Foam::label hint) const;
+    static constexpr Foam::label kUnknown = -2;
+    /// OpenFOAM's face-plane test (polyMesh::FACE_PLANES, the same arithmetic) on the
+    /// planes_ of cell c.
+    bool inCell(const Foam::point& x, Foam::label c) const;
+    /// Bit f set for each face f of cell c (its first 32; all bits where it has more) that is
+    /// closer to x than r, with a margin far above round-off: a point within r of x can only
+    /// be beyond those.
+    unsigned facesWithin(Foam::label c, const Foam::point& x, Foam::scalar r) const;
+    /// Whether x lies beyond any of the faces of c marked in `faces` (inCell on those).
+    bool beyondAny(const Foam::point& x, Foam::label c, unsigned faces) const;
+    /// The farthest of particle i's sample points pts[first[i], first[i + 1]) from its centre.
+    static double spread(const std::vector<dem::Vec3>& pts, const std::vector<std::size_t>& first,
+                         std::size_t i, const dem::Vec3& centre);
+    /// The first of c's planes (an index into planes_) that x lies beyond; -1 if none.
+    Foam::label faceBeyond(const Foam::point& x, Foam::label c) const;
+    /// Fills planes_ and near_ from the mesh (once: the mesh does not move).
+    void cacheCells();
+
+    /// A face of a cell as the mapping uses it, kept per cell in one flat array: the mesh's
+    /// own lists take four lookups a face, and the mapping asks millions of times an exchange.
+    struct FacePlane {
+        Foam::point centre;
+        Foam::vector area;   ///< the face's area vector, pointing out of the cell
+        Foam::vector normal; ///< the same, unit
+        Foam::label other;   ///< the cell across; -1 on a boundary (wall, or another rank)
+    };
+    std::vector<Foam::label> planeStart_; ///< planes of cell c: [planeStart_[c], [c + 1])
+    std::vector<FacePlane> planes_;
+    std::vector<Foam::label> nearStart_; ///< cells sharing a vertex with c, face neighbours first
+    std::vector<Foam::label> near_;
 
     const Foam::fvMesh& mesh_;
     dem::Simulation& sim_;
@@ -107,9 +142,18 @@ class ParticleCoupling {
     std::vector<Share> shares_;
     std::vector<double> K_, volume_;
     std::vector<dem::Vec3> v_;
+    /// some point of particle i lies in the mesh (on any rank)
     std::vector<char> inMesh_;
-    std::unordered_map<dem::ParticleId, Foam::label>
-        lastCell_; ///< centre's cell, by id ///< some point of it lies in the mesh (on any rank)
+    /// the cell of each particle's centre at the last map (-1: none on this rank), by the
+    /// index it had then, with its id
+    std::vector<dem::ParticleId> hintId_;
+    std::vector<Foam::label> hintCell_;
+    // scratch of map(), kept for its capacity
+    std::vector<dem::Vec3> pts_;
+    std::vector<std::size_t> firstPoint_;
+    std::vector<Foam::label> cellOfPoint_, centreCell_;
+    std::vector<std::vector<dem::Vec3>> threadPoints_;
+    std::vector<std::vector<Share>> threadShares_;
     Foam::scalarField solid_; ///< particle volume per cell, m^3 (before smoothing and bound)
     Foam::scalarField KslV_;  ///< sum w K per cell, N s/m
     Foam::vectorField KvV_;   ///< sum w K v per cell

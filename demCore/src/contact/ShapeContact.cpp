@@ -27,6 +27,7 @@ struct Trial {
     Vec3 pi, pj;          ///< support points relative to the centres
     Vec3 t1, t2;          ///< tangent basis at u
     double h11, h12, h22; ///< t_a . (H_i(u) + H_j(-u)) t_b
+    double i11, i12, i22; ///< body i's part of them (j's is the rest)
 };
 
 /// Adds body b's support along the unit direction dir (world) to the trial: its value is
@@ -40,9 +41,21 @@ double addSupport(const ContactBody& b, const Vec3& dir, Vec3& p, Trial& t) {
         return b.radius;
     }
     const Mat3& R = b.rotation;
+    const Vec3 a1 = R.transpose() * t.t1, a2 = R.transpose() * t.t2;
+    if (b.shape->n1 == b.shape->n2) {
+        // Hessian k (diag(D) - p p^T) in the body frame (SupportForm): on the tangents,
+        // a.H.b = k (sum D a b - (p.a)(p.b)), and p.a is the world point's along t
+        const SupportForm f = oneExponentSupportForm(*b.shape, R.transpose() * dir);
+        p = R * f.point;
+        const Vec3 Da1 = f.diagonal.cwiseProduct(a1);
+        const double p1 = p.dot(t.t1), p2 = p.dot(t.t2);
+        t.h11 += f.k * (Da1.dot(a1) - p1 * p1);
+        t.h12 += f.k * (Da1.dot(a2) - p1 * p2);
+        t.h22 += f.k * (f.diagonal.cwiseProduct(a2).dot(a2) - p2 * p2);
+        return f.h;
+    }
     const SupportValue s = superquadricSupport(*b.shape, R.transpose() * dir);
     p = R * s.point;
-    const Vec3 a1 = R.transpose() * t.t1, a2 = R.transpose() * t.t2;
     const Vec3 Ha1 = s.hessian * a1;
     t.h11 += a1.dot(Ha1), t.h12 += a2.dot(Ha1), t.h22 += a2.dot(s.hessian * a2);
     return s.h;
@@ -67,7 +80,9 @@ class Search {
         t.u = u;
         t.h11 = t.h12 = t.h22 = 0.0;
         tangentBasis(u, t.t1, t.t2);
-        t.g = addSupport(bi_, u, t.pi, t) + addSupport(bj_, -u, t.pj, t) - d_.dot(u);
+        const double hi = addSupport(bi_, u, t.pi, t);
+        t.i11 = t.h11, t.i12 = t.h12, t.i22 = t.h22;
+        t.g = hi + addSupport(bj_, -u, t.pj, t) - d_.dot(u);
         if (t.g < best.g) best = t;
         return t;
     }
@@ -91,7 +106,14 @@ class Search {
                 // Newton decrement: what the step promises to gain. Small enough, g is exact
                 // to the tolerance (near flat faces the direction is then still off by a tiny
                 // angle that g, and so the force, does not feel).
-                if (-(g1 * x1 + g2 * x2) <= set_.tolerance * size_) return true;
+                const double decrement = -(g1 * x1 + g2 * x2);
+                if (decrement <= set_.tolerance * size_) return true;
+                // Close enough for the quadratic model to be exact to far below the tolerance:
+                // take the step on the model instead of evaluating its end (a persisting contact
+                // of a bed usually ends here, at its first evaluation).
+                if (decrement <= set_.modelTolerance * size_ && cur.g - 0.5 * decrement > 0.0 &&
+                    modelStep(cur, x1, x2, decrement))
+                    return true;
             } else {
                 const double scale = std::max({0.5 * (a + c) + cur.g, cur.g, 1e-3 * size_});
                 x1 = -g1 / scale, x2 = -g2 / scale;
@@ -127,11 +149,35 @@ class Search {
 
     bool separated = false;
     int evaluations = 0;
-    Trial best{Vec3::UnitZ(), HUGE_VAL, Vec3::Zero(), Vec3::Zero(), Vec3::Zero(),
-               Vec3::Zero(),  0.0,      0.0,          0.0};
+    int modelSteps = 0;
+    Trial best{Vec3::UnitZ(), HUGE_VAL, Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero(),
+               0.0,           0.0,      0.0,          0.0,          0.0,          0.0};
 
   private:
     Vec3 tangentialGradient(const Trial& t) const { return t.pi - t.pj - t.g * t.u - d_; }
+
+    /// Takes the tangent step x1 t1 + x2 t2 from t on the quadratic model, if it is fit for
+    /// that: g falls by half the Newton decrement, and each support point slides by its body's
+    /// curvature times the step (H u = 0, so the slide is tangential; body j is evaluated at -u,
+    /// so its point moves the other way). Where the surface is smooth, g is then off by the
+    /// cube of the step and the points by its square. Near the flat faces of blocky shapes the
+    /// support point moves much faster than its linearisation says, so a slide longer than
+    /// kModelSlide of the size is left to a real evaluation. Sets best; false if not taken.
+    bool modelStep(const Trial& t, double x1, double x2, double decrement) {
+        const double j11 = t.h11 - t.i11, j12 = t.h12 - t.i12, j22 = t.h22 - t.i22;
+        const Vec3 slideI = (t.i11 * x1 + t.i12 * x2) * t.t1 + (t.i12 * x1 + t.i22 * x2) * t.t2;
+        const Vec3 slideJ = (j11 * x1 + j12 * x2) * t.t1 + (j12 * x1 + j22 * x2) * t.t2;
+        if (slideI.squaredNorm() + slideJ.squaredNorm() > square(kModelSlide * size_)) return false;
+        best = t;
+        best.u = (t.u + x1 * t.t1 + x2 * t.t2).normalized();
+        best.g = t.g - 0.5 * decrement;
+        best.pi += slideI;
+        best.pj -= slideJ;
+        ++modelSteps;
+        return true;
+    }
+
+    static constexpr double kModelSlide = 1e-3;
 
     /// Slope of g along the great circle through t.u in the direction of the tangent step s
     /// taken from `from`.
@@ -223,6 +269,7 @@ ShapeContact shapeContact(const ContactBody& i, const ContactBody& j, const Vec3
         ok = s.gradientDescent(gn > 0.0 ? centreLine : s.best.u);
     }
     c.iterations = s.evaluations;
+    c.modelStep = s.modelSteps > 0;
     const Trial& t = s.best;
     c.overlap = t.g;
     c.normal = -t.u;

@@ -36,6 +36,11 @@ struct ShapeContactSettings {
     int maxFallbackIterations = 400; ///< gradient iterations of the fallback
     /// convergence: Newton decrement and tangential residual below this fraction of the size
     double tolerance = 1e-12;
+    /// When the Newton decrement is below this fraction of the size, the last step is taken on
+    /// the quadratic model (g, direction and support points from the curvature) instead of
+    /// being evaluated. The step x is then about sqrt(1e-10) ~ 1e-5 rad: g is off by O(|x|^3),
+    /// the contact point by O(|x|^2), about 1e-10 of the size. 0 switches it off.
+    double modelTolerance = 1e-10;
 };
 
 struct ShapeContact {
@@ -44,6 +49,7 @@ struct ShapeContact {
     Vec3 normal;             ///< unit, from j towards i (the sphere path's convention)
     Vec3 point;              ///< contact point, world frame
     int iterations = 0;      ///< evaluations of g used
+    bool modelStep = false;  ///< the last Newton step was taken on the quadratic model
     bool fellBack = false;   ///< the Newton phase stalled and the fallback ran
     bool unresolved = false; ///< neither converged: the best direction found was used
 };

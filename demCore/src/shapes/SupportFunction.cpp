@@ -67,16 +67,33 @@ SupportValue assemble(const Vec3& ax, const Vec3& z, double h, const double g[3]
     return sv;
 }
 
-/// One exponent (Cleary's form): h = ||w||_q of three components, four powers in all.
-SupportValue oneExponentSupport(const Vec3& ax, const Vec3& z, double q, double cap) {
-    const double w[3] = {std::abs(z.x()), std::abs(z.y()), std::abs(z.z())};
+/// One exponent (Cleary's form): the Hessian D S H_w S D of assemble() with H_w = k (diag(t) -
+/// g g^T) is k (diag(a^2 t) - p p^T), p the support point, so it needs no 3 x 3 matrix.
+SupportValue oneExponentSupport(const Superquadric& s, const Vec3& d) {
+    const SupportForm f = oneExponentSupportForm(s, d);
+    SupportValue sv;
+    sv.h = f.h;
+    sv.point = f.point;
+    sv.hessian = -f.k * f.point * f.point.transpose();
+    sv.hessian.diagonal() += f.k * f.diagonal;
+    return sv;
+}
+
+} // namespace
+
+SupportForm oneExponentSupportForm(const Superquadric& s, const Vec3& d) {
+    const Vec3& ax = s.halfAxes;
+    const double q = s.n1 / (s.n1 - 1.0);
+    const double z[3] = {ax.x() * d.x(), ax.y() * d.y(), ax.z() * d.z()};
+    const double w[3] = {std::abs(z[0]), std::abs(z[1]), std::abs(z[2])};
     const double top = std::max({w[0], w[1], w[2]});
+    const double cap = kFlatCurvatureRatio;
     double g[3] = {0, 0, 0}, t[3] = {cap, cap, cap}, h = 0.0;
     if (q == 2.0) {
         h = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
         for (int a = 0; a < 3; ++a)
             g[a] = w[a] / h, t[a] = 1.0;
-    } else {
+    } else if (top > 0.0) {
         // powers as exp2(q log2 x): cheaper than pow, and as accurate for x in (0, 1]; the
         // largest component's is 1
         double P[3], sum = 0.0;
@@ -87,28 +104,28 @@ SupportValue oneExponentSupport(const Vec3& ax, const Vec3& z, double q, double 
         h = top * std::exp2(std::log2(sum) / q);
         const double k = h / sum;
         for (int a = 0; a < 3; ++a)
-            if (w[a] > 0.0) {
+            if (P[a] > 0.0) {
                 g[a] = P[a] * k / w[a];                // (w/h)^(q-1)
                 t[a] = std::min(g[a] * h / w[a], cap); // (w/h)^(q-2)
             }
     }
-    double H[3][3];
-    const double k = (q - 1.0) / h;
-    for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b)
-            H[a][b] = k * ((a == b ? t[a] : 0.0) - g[a] * g[b]);
-    return assemble(ax, z, h, g, H);
+    SupportForm f;
+    f.h = h;
+    f.k = h > 0.0 ? (q - 1.0) / h : 0.0;
+    for (int a = 0; a < 3; ++a) {
+        f.point[a] = (z[a] < 0.0 ? -ax[a] : ax[a]) * g[a];
+        f.diagonal[a] = ax[a] * ax[a] * t[a];
+    }
+    return f;
 }
-
-} // namespace
 
 SupportValue superquadricSupport(const Superquadric& s, const Vec3& d) {
     const Vec3& ax = s.halfAxes;
     const double q1 = s.n1 / (s.n1 - 1.0), q2 = s.n2 / (s.n2 - 1.0);
     // everything is worked out on w = |z| and the signs put back at the end
     const Vec3 z = ax.cwiseProduct(d);
+    if (s.n1 == s.n2) return oneExponentSupport(s, d);
     const double cap = kFlatCurvatureRatio;
-    if (s.n1 == s.n2) return oneExponentSupport(ax, z, q1, cap);
     const double w[3] = {std::abs(z.x()), std::abs(z.y()), std::abs(z.z())};
 
     const DualNorm2 plane = dualNorm2(q2, w[0], w[1], cap);

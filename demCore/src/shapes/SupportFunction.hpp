@@ -25,6 +25,19 @@ struct SupportValue {
 /// Body-frame support function of s along the unit direction d.
 SupportValue superquadricSupport(const Superquadric& s, const Vec3& d);
 
+/// The support function of a one-exponent superquadric (n1 = n2) in the form the narrow phase
+/// uses: its Hessian is k (diag(diagonal) - point point^T), a diagonal less a rank-one term, so
+/// the curvature along a few directions costs a few dot products instead of a 3 x 3 matrix.
+struct SupportForm {
+    double h = 0.0; ///< support function at the unit direction, m
+    Vec3 point;     ///< support point, body frame, m
+    Vec3 diagonal;  ///< a_i^2 (w_i/h)^(q-2), m^2 (capped at kFlatCurvatureRatio a_i^2)
+    double k = 0.0; ///< (q - 1) / h, 1/m
+};
+
+/// Body-frame support of a one-exponent superquadric along the unit direction d.
+SupportForm oneExponentSupportForm(const Superquadric& s, const Vec3& d);
+
 /// Same for a sphere of radius r: h = r, point = r d, hessian = r (I - d d^T).
 SupportValue sphereSupport(double r, const Vec3& d);
 
