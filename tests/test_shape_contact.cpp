@@ -138,7 +138,8 @@ TEST(ShapeContact, LastStepOnTheModelAgreesWithAnEvaluatedOne) {
         ++touching;
         modelSteps += model.modelStep;
         worstOverlap = std::max(worstOverlap, std::abs(model.overlap - full.overlap) / size);
-        worstG = std::max(worstG, std::abs(PairFunction{a, b}(-model.normal) - full.overlap) / size);
+        worstG =
+            std::max(worstG, std::abs(PairFunction{a, b}(-model.normal) - full.overlap) / size);
         if (si.n1 == 2.0 && si.n2 == 2.0 && sj.n1 == 2.0 && sj.n2 == 2.0) // smooth: a sharp point
             worstPoint = std::max(worstPoint, (model.point - full.point).norm() / size);
     }

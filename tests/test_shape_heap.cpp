@@ -2,7 +2,8 @@
 // Shape matters (Cleary 2009, section 3): the shapeHeap tutorial as it stands, poured as spheres,
 // as blocks (m = 6, aspect ratios 1 : 0.6 : 0.5) and as rods (m = 4, 1 : 0.4 : 0.4), with the
 // same size, density, stiffness, damping and friction and no rolling resistance. Both shapes
-// must stand much steeper than the spheres, and the rods pack looser.
+// must stand much steeper than the spheres, and the rods pack looser (the blocks' packing is
+// within one pour's spread of the spheres': see below).
 #include "TestSupport.hpp"
 
 #include <gtest/gtest.h>
@@ -88,11 +89,13 @@ TEST(ShapeHeap, ShapedGrainsStandSteeperAndRodsPackLooser) {
     EXPECT_GT(rods.angle, spheres.angle + 10.0);
     EXPECT_GT(blocks.height, 1.3 * spheres.height);
     EXPECT_GT(rods.height, 1.3 * spheres.height);
-    // and both pack looser. Measured on 2026-12-13, spheres / blocks / rods: angle 4.9 / 17.9 /
-    // 21.7 deg, height 13.9 / 25.8 / 23.9 mm, packing 0.616 / 0.590 / 0.563. A build whose shape
-    // properties differed in the last bits gave 17.7 / 18.5 deg and 0.576 / 0.561 for the shapes
-    // (heaps are chaotic): hence margins of one to two hundredths, not more.
-    EXPECT_LT(blocks.packing, spheres.packing - 0.005);
+    // The rods pack looser. The blocks' packing is not asserted: one pour cannot resolve it.
+    // Pours of the same case whose round-off differed (builds, summation orders, narrow-phase
+    // tolerances) gave, spheres / blocks / rods: 0.616 / 0.590 / 0.563, 0.616 / 0.576 / 0.561,
+    // 0.597 / 0.614 / -, 0.616 / 0.603 / 0.560, 0.616 / 0.611 / 0.520 (heaps are chaotic).
+    // The blocks' spread (0.576-0.614) spans the spheres' (0.597-0.616), the rods' stays 0.03
+    // or more below it; the angles (blocks 17.7-18.5, rods 21.7-22.2 deg against 4.9) never
+    // came near their margins.
     EXPECT_LT(rods.packing, spheres.packing - 0.02);
     for (double p : {spheres.packing, blocks.packing, rods.packing}) {
         EXPECT_GT(p, 0.45);
