@@ -346,6 +346,8 @@ void ParticleCoupling::cacheCells() {
     planes_.clear();
     nearStart_.assign(1, 0);
     near_.clear();
+    bounds_ = boundBox(mesh_.points(), false); // this rank's points only
+    bounds_.inflate(1e-9);
     std::vector<label> seen(cells.size(), -1);
     forAll(cells, c) {
         for (const label f : cells[c]) {
@@ -430,6 +432,9 @@ label ParticleCoupling::locate(const point& x, label hint) const {
         const label c = nearCell(x, hint);
         if (c != kUnknown) return c;
     }
+    // outside this rank's cells' box: in none of them (in a parallel run, the grains in the
+    // other ranks' parts would otherwise each take a search of the whole mesh at every map)
+    if (!bounds_.contains(x)) return -1;
     return mesh_.findCell(x);
 }
 

@@ -18,6 +18,7 @@
 #include "DragLaw.hpp"
 #include "core/Types.hpp"
 
+#include "boundBox.H"
 #include "fvCFD.H"
 
 #include <memory>
@@ -122,6 +123,7 @@ class ParticleCoupling {
     };
     std::vector<Foam::label> planeStart_; ///< planes of cell c: [planeStart_[c], [c + 1])
     std::vector<FacePlane> planes_;
+    Foam::boundBox bounds_;              ///< of this rank's cells, a little inflated
     std::vector<Foam::label> nearStart_; ///< cells sharing a vertex with c, face neighbours first
     std::vector<Foam::label> near_;
 
