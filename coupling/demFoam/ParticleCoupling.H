@@ -22,7 +22,6 @@
 #include "fvCFD.H"
 
 #include <memory>
-#include <unordered_map>
 #include <vector>
 
 namespace dem {
