@@ -69,8 +69,10 @@ TEST(Restitution, HertzElasticDimensionlessCollision) {
     EXPECT_NEAR(h.restitution, 1.0, 1e-6);
     EXPECT_NEAR(h.maxOverlap, std::pow(1.25, 0.4), 1e-5);
     EXPECT_NEAR(h.duration, 2.9432 * std::pow(1.25, 0.4), 1e-3);
-    for (double e : {0.2, 0.5, 0.8})
-        EXPECT_NEAR(dimensionlessHertzCollision(hertzDampingAlpha(e)).restitution, e, 1e-6);
+    // the damping found for a restitution gives it back to the root finder's tolerance (the
+    // integration's own error is the same in both directions, so it cancels)
+    for (double e : {0.05, 0.2, 0.5, 0.8, 0.9, 0.99})
+        EXPECT_NEAR(dimensionlessHertzCollision(hertzDampingAlpha(e)).restitution, e, 1e-10);
 }
 
 class LinearHeadOn : public ::testing::TestWithParam<double> {};

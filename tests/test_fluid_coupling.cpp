@@ -70,6 +70,45 @@ TEST(FluidCoupling, SamplePointsFillTheTrueShapeAndTurnWithIt) {
     EXPECT_GE(volumeSamplePoints(pt, 0, 1, one), 1u);
 }
 
+TEST(FluidCoupling, OneLatticePerShapeGivesEveryParticlesPoints) {
+    // the unit sphere's lattice, scaled by a radius, turned and moved, is the lattice of that
+    // sphere (round-off apart); its pitch and spread are the lattice's own: 3 across a sphere
+    // of radius r puts points at 0 and +-2r/3, and the farthest kept ones (two coordinates
+    // off zero) at 2 sqrt(2) r / 3
+    const SampleLattice unit = sampleLattice(Vec3::Ones(), nullptr, 3);
+    EXPECT_EQ(unit.offsets.size(), 19u);
+    EXPECT_NEAR(unit.pitch, 2.0 / 3.0, 1e-15);
+    EXPECT_NEAR(unit.spread, 2.0 * std::sqrt(2.0) / 3.0, 1e-15);
+    ParticleStore p;
+    const double r = 0.0013;
+    const Vec3 x(0.3, -0.1, 0.2);
+    p.addSphere(0, 0, r, 2500.0, x);
+    p.q[0] = Quat(Eigen::AngleAxisd(1.1, Vec3(0.3, 1, -0.4).normalized()));
+    std::vector<Vec3> pts;
+    ASSERT_EQ(volumeSamplePoints(p, 0, 3, pts), unit.offsets.size());
+    const Mat3 R = p.q[0].toRotationMatrix();
+    for (std::size_t k = 0; k < pts.size(); ++k)
+        EXPECT_LT((pts[k] - (x + R * (r * unit.offsets[k]))).norm(), 1e-15) << k;
+    // a superquadric's: every offset inside, none farther than its spread, and the spread
+    // reached; finer lattices have more points
+    Superquadric s;
+    s.halfAxes = Vec3(0.003, 0.002, 0.001);
+    s.n1 = 4.0, s.n2 = 2.0;
+    std::size_t before = 0;
+    for (const int perAxis : {2, 5, 9}) {
+        const SampleLattice l = sampleLattice(s.halfAxes, &s, perAxis);
+        EXPECT_GT(l.offsets.size(), before) << perAxis;
+        before = l.offsets.size();
+        double far = 0;
+        for (const Vec3& o : l.offsets) {
+            EXPECT_LE(s.insideFunction(o), 1.0) << perAxis;
+            far = std::max(far, o.norm());
+        }
+        EXPECT_EQ(far, l.spread) << perAxis;
+        EXPECT_NEAR(l.pitch, 0.006 / perAxis, 1e-18) << perAxis;
+    }
+}
+
 TEST(FluidCoupling, LoadsActEveryStepUntilReplaced) {
     // a free sphere with a held fluid force F accelerates at F/m (no gravity) from the step
     // after the load is set, exactly; replacing the load by its opposite brings it back to rest

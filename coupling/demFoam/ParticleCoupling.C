@@ -39,6 +39,7 @@ ParticleCoupling::ParticleCoupling(const fvMesh& mesh, const dictionary& dict, d
         FatalIOErrorInFunction(dict)
             << "voidFraction: expected one of centre, divided, smoothed; got '" << model_ << "'"
             << exit(FatalIOError);
+    centreOnly_ = model_ == "centre";
     samples_ = dict.getOrDefault<label>("samplesPerDiameter", 3);
     if (samples_ < 1)
         FatalIOErrorInFunction(dict)
@@ -71,62 +72,26 @@ ParticleCoupling::ParticleCoupling(const fvMesh& mesh, const dictionary& dict, d
 void ParticleCoupling::map(const volVectorField& U, const volScalarField& nu) {
     const dem::ParticleStore& p = sim_.particles;
     const std::size_t n = p.nOwned();
-    const bool centreOnly = model_ == "centre";
     start_.assign(n + 1, 0);
-    shares_.clear();
     K_.assign(n, 0.0);
     volume_.assign(n, 0.0);
     v_.assign(n, dem::Vec3::Zero());
-
-    // 1. the cells each particle's volume lies in, as this rank sees them
-    // The sample points: each thread those of its own range of particles into a buffer of its
-    // own, then copied into one list in particle order. The buffers are kept from map to map:
-    // fresh ones of this size cost page faults every time.
-    std::vector<dem::Vec3>& pts = pts_;
-    std::vector<std::size_t>& firstPoint = firstPoint_;
-    List<scalar> found(n, 0.0);
-    firstPoint.assign(n + 1, 0);
-    const int nThreads = omp_get_max_threads();
-    threadPoints_.resize(static_cast<std::size_t>(nThreads));
-    threadShares_.resize(static_cast<std::size_t>(nThreads));
-#pragma omp parallel num_threads(nThreads)
-    {
-        const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
-        const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
-        const std::size_t begin = n * t / nt, end = n * (t + 1) / nt;
-        // moved out while in use: the buffers' headers side by side in threadPoints_ would
-        // share a cache line between the threads at every push_back
-        std::vector<dem::Vec3> mine = std::move(threadPoints_[t]);
-        mine.clear();
-        for (std::size_t i = begin; i < end; ++i) {
-            volume_[i] = dem::particleVolume(p, i);
-            v_[i] = p.v[i];
-            const std::size_t before = mine.size();
-            if (centreOnly)
-                mine.push_back(p.x[i]);
-            else
-                dem::volumeSamplePoints(p, i, samples_, mine);
-            firstPoint[i + 1] = mine.size() - before; // a count until the prefix sum
-        }
-#pragma omp barrier
-#pragma omp single
-        {
-            for (std::size_t i = 0; i < n; ++i)
-                firstPoint[i + 1] += firstPoint[i];
-            pts.resize(firstPoint[n]);
-        }
-        std::copy(mine.begin(), mine.end(),
-                  pts.begin() + static_cast<std::ptrdiff_t>(firstPoint[begin]));
-        threadPoints_[t] = std::move(mine);
+    // the shapes' sample lattices: new shapes may have come with an inlet
+    if (lattices_.empty())
+        lattices_.push_back(dem::sampleLattice(dem::Vec3::Ones(), nullptr, samples_));
+    while (lattices_.size() < p.shapes.size() + 1) {
+        const dem::Superquadric& s = p.shapes[lattices_.size() - 1].geometry;
+        lattices_.push_back(dem::sampleLattice(s.halfAxes, &s, samples_));
     }
-    std::vector<label>& cellOfPoint = cellOfPoint_;
-    cellOfPoint.resize(pts.size());
+
+    // 1. each particle's cells and shares, one particle at a time (its points stay in cache).
     // Most points lie in the cell of their particle's centre, or next to it, and most centres
-    // in the cell they were in at the last map: that is searched first, on all threads; what
-    // it misses goes to OpenFOAM's search of the whole mesh afterwards, on one thread (its
-    // search tree is built on first use). The last map's centre cells are kept by index with
-    // the ids they were for: the DEM re-orders its store rarely (every sortInterval steps), so
-    // they are almost always still in place; where not, they are found by id.
+    // in the cell they were in at the last map: that is searched first, on all threads. A
+    // particle with a point that search misses is done again afterwards, on one thread, with
+    // OpenFOAM's search of the whole mesh (its search tree is built on first use). The last
+    // map's centre cells are kept by index with the ids they were for: the DEM re-orders its
+    // store rarely (every sortInterval steps), so they are almost always still in place; where
+    // not, they are found by id.
     const std::size_t kept = std::min(n, hintId_.size());
     bool reordered = hintId_.size() > n;
     for (std::size_t i = 0; i < kept && !reordered; ++i)
@@ -142,107 +107,91 @@ void ParticleCoupling::map(const volVectorField& U, const volScalarField& nu) {
         const auto it = byId.find(p.id[i]); // a read: the map is not changed meanwhile
         return it == byId.end() ? -1 : it->second;
     };
+    List<scalar> found(n, 0.0);
     std::vector<label>& centreCell = centreCell_;
     centreCell.assign(n, kUnknown);
-#pragma omp parallel for schedule(static) num_threads(nThreads)
-    for (std::size_t i = 0; i < n; ++i) {
-        const label hint = lastCell(i);
-        if (hint < 0) continue;
-        const label c0 = nearCell(toFoam(p.x[i]), hint);
-        centreCell[i] = c0;
-        if (c0 < 0) continue;
-        // a point can only be beyond those faces of c0 that are closer to the centre than the
-        // farthest point (with a margin far above round-off): the others need no test
-        const unsigned close = facesWithin(c0, toFoam(p.x[i]), spread(pts, firstPoint, i, p.x[i]));
-        for (std::size_t k = firstPoint[i]; k < firstPoint[i + 1]; ++k) {
-            const point x = toFoam(pts[k]);
-            cellOfPoint[k] = centreOnly || !beyondAny(x, c0, close) ? c0 : nearCell(x, c0);
+    deferred_.assign(n, 0);
+    const int nThreads = omp_get_max_threads();
+    threads_.resize(static_cast<std::size_t>(nThreads));
+    int ran = 1; // threads the region below had: the join walks their ranges
+#pragma omp parallel num_threads(nThreads)
+    {
+        const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
+        const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+        const std::size_t begin = n * t / nt, end = n * (t + 1) / nt;
+        if (t == 0) ran = static_cast<int>(nt);
+        ThreadScratch& mine = threads_[t];
+        mine.shares.clear();
+        for (std::size_t i = begin; i < end; ++i) {
+            volume_[i] = dem::particleVolume(p, i);
+            v_[i] = p.v[i];
+            const label hint = lastCell(i);
+            const label c0 = hint >= 0 ? nearCell(toFoam(p.x[i]), hint) : kUnknown;
+            const label count = c0 >= 0 ? shareParticle(p, i, c0, false, mine) : -1;
+            if (count < 0) {
+                deferred_[i] = 1;
+                continue;
+            }
+            centreCell[i] = c0;
+            found[i] = scalar(count);
+            start_[i + 1] = static_cast<label>(mine.shares.size()); // an end, until the join
         }
     }
-    label previous = -1; // the last centre found: the store is in spatial order
+    // what the threads missed, in particle order; a centre not found since the last map is
+    // searched from the last centre before it (the store is in spatial order)
+    ThreadScratch& late = late_;
+    late.shares.clear();
+    label previous = -1;
     for (std::size_t i = 0; i < n; ++i) {
-        if (centreCell[i] == kUnknown) {
+        if (deferred_[i]) {
             const label own = lastCell(i);
             centreCell[i] = locate(toFoam(p.x[i]), own >= 0 ? own : previous);
-            for (std::size_t k = firstPoint[i]; k < firstPoint[i + 1]; ++k)
-                cellOfPoint[k] = kUnknown;
+            found[i] = scalar(shareParticle(p, i, centreCell[i], true, late));
+            start_[i + 1] = static_cast<label>(late.shares.size());
         }
         if (centreCell[i] >= 0) previous = centreCell[i];
-        for (std::size_t k = firstPoint[i]; k < firstPoint[i + 1]; ++k) {
-            if (cellOfPoint[k] == kUnknown)
-                cellOfPoint[k] = centreOnly ? centreCell[i] : locate(toFoam(pts[k]), centreCell[i]);
-            if (cellOfPoint[k] >= 0) found[i] += 1.0;
-        }
     }
     // -1 where a centre has left this rank's cells: searched afresh next time
     hintId_.assign(p.id.begin(), p.id.begin() + static_cast<std::ptrdiff_t>(n));
     hintCell_ = centreCell;
-    // a particle's points may lie on several ranks: weights are shares of all found points
+    // the join, in particle order: each range's particles from its thread, or from the late
+    // list; start_[i + 1] holds the end of i's shares in its own list until here
+    {
+        std::size_t total = late.shares.size();
+        for (int t = 0; t < ran; ++t)
+            total += threads_[static_cast<std::size_t>(t)].shares.size();
+        shares_.resize(total);
+        std::size_t out = 0, fromLate = 0;
+        for (int t = 0; t < ran; ++t) {
+            const std::vector<Share>& own = threads_[static_cast<std::size_t>(t)].shares;
+            std::size_t fromOwn = 0;
+            const std::size_t begin = n * std::size_t(t) / std::size_t(ran);
+            const std::size_t end = n * std::size_t(t + 1) / std::size_t(ran);
+            for (std::size_t i = begin; i < end; ++i) {
+                const std::vector<Share>& from = deferred_[i] ? late.shares : own;
+                std::size_t& at = deferred_[i] ? fromLate : fromOwn;
+                const std::size_t stop = static_cast<std::size_t>(start_[i + 1]);
+                for (; at < stop; ++at)
+                    shares_[out++] = from[at];
+                start_[i + 1] = static_cast<label>(out);
+            }
+        }
+    }
+    // a particle's points may lie on several ranks: its shares are of all its found points
     Pstream::listCombineGather(found, plusEqOp<scalar>());
     Pstream::listCombineScatter(found);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        if (found[i] == 0) continue;
+        const scalar w = 1.0 / found[i];
+        for (label s = start_[i]; s < start_[i + 1]; ++s)
+            shares_[s].weight *= w;
+    }
 
-    // 2. weights: each thread's particles in a list of their own, joined in particle order
+    // 2. the particles' volume, drag coefficient and velocity onto the cells
     solid_ = 0.0;
     mapped_ = 0, lost_ = 0;
     particleVolume_ = 0;
-    for (std::vector<Share>& b : threadShares_)
-        b.clear(); // joined below whether or not its thread ran
-#pragma omp parallel num_threads(nThreads)
-    {
-        const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
-        std::vector<Share> mine = std::move(threadShares_[t]); // as threadPoints_ above
-        mine.clear();
-#pragma omp for schedule(static) nowait
-        for (std::size_t i = 0; i < n; ++i) {
-            // start_ holds the share count of each particle until the join
-            const std::size_t first = mine.size();
-            if (found[i] == 0) continue;
-            const scalar w = 1.0 / found[i];
-            // a sub-point stands for a small cube of the particle, of side h (the lattice
-            // spacing): the part of that cube beyond a face of its cell goes to the cell
-            // across, so the mapped volume moves continuously as a particle crosses a face
-            // instead of jumping
-            const double h = centreOnly ? 0.0 : samplePitch(p, i);
-            // the faces of the centre's cell that no sub-cube in that cell can reach (the
-            // centre farther from them than its farthest point and half a cube, with a margin
-            // far above round-off): skipped, which gives the same shares as testing them
-            const label c0 = centreCell[i];
-            const unsigned reach =
-                h > 0 && c0 >= 0
-                    ? facesWithin(c0, toFoam(p.x[i]), spread(pts, firstPoint, i, p.x[i]) + 0.5 * h)
-                    : ~0u;
-            for (std::size_t k = firstPoint[i]; k < firstPoint[i + 1]; ++k) {
-                const label c = cellOfPoint[k];
-                if (c < 0) continue;
-                scalar own = w;
-                if (h > 0) {
-                    const point x = toFoam(pts[k]);
-                    const unsigned mask = c == c0 ? reach : ~0u;
-                    for (label f = planeStart_[c]; f < planeStart_[c + 1]; ++f) {
-                        const FacePlane& face = planes_[f];
-                        // a boundary face (wall, or another rank's cells): the cube stays here
-                        if (face.other < 0) continue;
-                        const label slot = f - planeStart_[c];
-                        if (slot < 32 && !((mask >> slot) & 1u)) continue;
-                        const scalar inside = (face.centre - x) & face.normal; // >= 0
-                        if (inside >= 0.5 * h) continue;
-                        const scalar beyond = w * min(0.5, max(0.0, 0.5 - inside / h));
-                        if (beyond <= 0) continue;
-                        addShare(mine, first, face.other, beyond);
-                        own -= beyond;
-                    }
-                }
-                addShare(mine, first, c, own);
-            }
-            start_[i + 1] = static_cast<label>(mine.size() - first);
-        }
-        threadShares_[t] = std::move(mine);
-    }
-    for (std::size_t i = 0; i < n; ++i)
-        start_[i + 1] += start_[i];
-    shares_.reserve(static_cast<std::size_t>(start_[n]));
-    for (const std::vector<Share>& t : threadShares_)
-        shares_.insert(shares_.end(), t.begin(), t.end());
     inMesh_.assign(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
         particleVolume_ += volume_[i];
@@ -328,11 +277,118 @@ void ParticleCoupling::addShare(std::vector<Share>& shares, std::size_t first, l
     shares.push_back({cell, w});
 }
 
-double ParticleCoupling::samplePitch(const dem::ParticleStore& p, std::size_t i) const {
-    const double half =
-        p.isSphere(i) ? p.radius[i]
-                      : p.shapes[static_cast<std::size_t>(p.shape[i])].geometry.halfAxes.maxCoeff();
-    return 2.0 * half / double(samples_);
+label ParticleCoupling::shareParticle(const dem::ParticleStore& p, std::size_t i, label c0,
+                                      bool search, ThreadScratch& scratch) const {
+    std::vector<Share>& out = scratch.shares;
+    const std::size_t first = out.size();
+    if (centreOnly_) {
+        if (c0 < 0) return 0;
+        out.push_back({c0, 1.0});
+        return 1;
+    }
+    const dem::SampleLattice& lattice = lattices_[static_cast<std::size_t>(p.shape[i] + 1)];
+    const double scale = p.isSphere(i) ? p.radius[i] : 1.0;
+    const dem::Mat3 R = p.q[i].toRotationMatrix();
+    // the points as three coordinate arrays: each test below runs over all of them at once
+    const std::size_t m = lattice.offsets.size();
+    scratch.x.resize(m), scratch.y.resize(m), scratch.z.resize(m), scratch.in.resize(m);
+    double* const X = scratch.x.data();
+    double* const Y = scratch.y.data();
+    double* const Z = scratch.z.data();
+    double* const in = scratch.in.data();
+    for (std::size_t k = 0; k < m; ++k) {
+        const dem::Vec3 w = p.x[i] + R * (scale * lattice.offsets[k]);
+        X[k] = w.x(), Y[k] = w.y(), Z[k] = w.z();
+    }
+    const point centre = toFoam(p.x[i]);
+    // a sub-point stands for a small cube of the particle, of side h (the lattice spacing):
+    // the part of that cube beyond a face of its cell goes to the cell across, so the mapped
+    // volume moves continuously as a particle crosses a face instead of jumping
+    const double h = lattice.pitch * scale, perH = 1.0 / h;
+    // only the faces of a cell closer to the centre than the farthest point and half a cube
+    // (or behind it), with a margin far above round-off, can have a point beyond them or a
+    // cube across them: the others need no test, which gives the same cells and shares
+    const scalar reach = lattice.spread * scale + 0.5 * h;
+    auto inMask = [](unsigned mask, label slot) { return slot >= 32 || ((mask >> slot) & 1u); };
+
+    // The points still to place are [0, left): those in cell c are placed at once, the rest
+    // kept at the front, and the cell of the first of them is the next c.
+    std::size_t left = m;
+    label count = 0;
+    label c = c0;
+    // c was found for point 0, which is then placed there whatever the face planes say (OpenFOAM's
+    // own search may disagree with them by round-off, and each pass must place one point)
+    bool forced = false;
+    while (left > 0) {
+        if (c >= 0) {
+            const unsigned mask = facesWithin(c, centre, reach);
+            for (std::size_t k = 0; k < left; ++k)
+                in[k] = 1.0;
+            for (label f = planeStart_[c]; f < planeStart_[c + 1]; ++f) {
+                if (!inMask(mask, f - planeStart_[c])) continue;
+                const FacePlane& face = planes_[f];
+                const double ax = face.area.x(), ay = face.area.y(), az = face.area.z();
+                const double cx = face.centre.x(), cy = face.centre.y(), cz = face.centre.z();
+                // OpenFOAM's face-plane test (polyMesh::FACE_PLANES), the same arithmetic
+                for (std::size_t k = 0; k < left; ++k)
+                    in[k] =
+                        ax * (X[k] - cx) + ay * (Y[k] - cy) + az * (Z[k] - cz) > 0 ? 0.0 : in[k];
+            }
+            if (forced) in[0] = 1.0;
+            double here = 0;
+            for (std::size_t k = 0; k < left; ++k)
+                here += in[k];
+            if (here > 0) {
+                // the cubes of the points here spill across the faces to other cells (not
+                // across walls or into another rank's cells: there the cube stays here)
+                double own = here;
+                for (label f = planeStart_[c]; f < planeStart_[c + 1]; ++f) {
+                    const FacePlane& face = planes_[f];
+                    if (face.other < 0 || !inMask(mask, f - planeStart_[c])) continue;
+                    const double nx = face.normal.x(), ny = face.normal.y(), nz = face.normal.z();
+                    const double cx = face.centre.x(), cy = face.centre.y(), cz = face.centre.z();
+                    double spill = 0;
+                    for (std::size_t k = 0; k < left; ++k) {
+                        const double inside =
+                            (cx - X[k]) * nx + (cy - Y[k]) * ny + (cz - Z[k]) * nz;
+                        spill += in[k] * std::min(0.5, std::max(0.0, 0.5 - inside * perH));
+                    }
+                    if (spill <= 0) continue;
+                    addShare(out, first, face.other, spill);
+                    own -= spill;
+                }
+                addShare(out, first, c, own);
+                count += static_cast<label>(here);
+                // the others to the front, in order (written always, kept where not here: no
+                // branch to mispredict)
+                std::size_t kept = 0;
+                for (std::size_t k = 0; k < left; ++k) {
+                    X[kept] = X[k], Y[kept] = Y[k], Z[kept] = Z[k];
+                    kept += in[k] == 0.0;
+                }
+                left = kept;
+            }
+            if (left == 0) break;
+        }
+        // the cell of the first point not placed, searched from the centre's cell
+        const point x0(X[0], Y[0], Z[0]);
+        label next = c0 >= 0 ? nearCell(x0, c0) : kUnknown;
+        if (next == kUnknown) {
+            if (!search) {
+                out.resize(first);
+                return -1;
+            }
+            next = locate(x0, c0);
+        }
+        forced = true;
+        if (next < 0) {
+            // in no cell of this rank: dropped (the last point takes its place)
+            --left;
+            X[0] = X[left], Y[0] = Y[left], Z[0] = Z[left];
+        }
+        c = next;
+    }
+    return count;
 }
 
 void ParticleCoupling::cacheCells() {
@@ -348,6 +404,26 @@ void ParticleCoupling::cacheCells() {
     near_.clear();
     bounds_ = boundBox(mesh_.points(), false); // this rank's points only
     bounds_.inflate(1e-9);
+    // fvc::reconstruct's inverse of sum S_f S_f / |S_f| over each cell's faces (boundary
+    // faces too; empty ones have none), inverted by OpenFOAM's inv, which takes care of the
+    // direction a 2-D mesh lacks
+    {
+        tensorField sum(mesh_.nCells(), Zero);
+        const surfaceVectorField& S = mesh_.Sf();
+        const surfaceScalarField& magS = mesh_.magSf();
+        forAll(mesh_.owner(), f) {
+            const tensor t = S[f] * S[f] / magS[f];
+            sum[mesh_.owner()[f]] += t;
+            sum[mesh_.neighbour()[f]] += t;
+        }
+        forAll(mesh_.boundary(), patch) {
+            const labelUList& fc = mesh_.boundary()[patch].faceCells();
+            const vectorField& pS = S.boundaryField()[patch];
+            const scalarField& pMag = magS.boundaryField()[patch];
+            forAll(fc, k) sum[fc[k]] += pS[k] * pS[k] / pMag[k];
+        }
+        reconstructInverse_ = inv(sum);
+    }
     std::vector<label> seen(cells.size(), -1);
     forAll(cells, c) {
         for (const label f : cells[c]) {
@@ -368,15 +444,6 @@ void ParticleCoupling::cacheCells() {
                 if (seen[n] != c) seen[n] = c, near_.push_back(n);
         nearStart_.push_back(static_cast<label>(near_.size()));
     }
-}
-
-double ParticleCoupling::spread(const std::vector<dem::Vec3>& pts,
-                                const std::vector<std::size_t>& first, std::size_t i,
-                                const dem::Vec3& centre) {
-    double r2 = 0.0;
-    for (std::size_t k = first[i]; k < first[i + 1]; ++k)
-        r2 = std::max(r2, (pts[k] - centre).squaredNorm());
-    return std::sqrt(r2);
 }
 
 unsigned ParticleCoupling::facesWithin(label c, const point& x, scalar r) const {
@@ -474,13 +541,39 @@ void ParticleCoupling::giveLoads(const volVectorField& U, const volScalarField& 
         FatalErrorInFunction << "the DEM has " << label(n) << " particles, the last map "
                              << label(K_.size()) << ": map before every exchange"
                              << exit(FatalError);
-    // the pressure gradient from the face gradients, as the fluid's momentum takes it
-    const volVectorField gradP(fvc::reconstruct(fvc::snGrad(p) * mesh_.magSf()));
+    // the pressure gradient from the face gradients (fvc::reconstruct, with its mesh-only
+    // inverse cached): sum over a cell's faces of S_f snGrad(p)_f, times the inverse of
+    // sum S_f S_f / |S_f|
+    const surfaceScalarField snGradP(fvc::snGrad(p));
+    vectorField& gradP = gradP_;
+    gradP.setSize(mesh_.nCells());
+    gradP = Zero;
+    {
+        const labelUList& owner = mesh_.owner();
+        const labelUList& neighbour = mesh_.neighbour();
+        const surfaceVectorField& Sf = mesh_.Sf();
+        forAll(owner, f) {
+            const vector v = Sf[f] * snGradP[f];
+            gradP[owner[f]] += v;
+            gradP[neighbour[f]] += v;
+        }
+        forAll(mesh_.boundary(), patch) {
+            const labelUList& cells = mesh_.boundary()[patch].faceCells();
+            const vectorField& pSf = Sf.boundaryField()[patch];
+            const scalarField& pGrad = snGradP.boundaryField()[patch];
+            forAll(cells, k) gradP[cells[k]] += pSf[k] * pGrad[k];
+        }
+        gradP = reconstructInverse_ & gradP;
+    }
     tmp<volVectorField> viscousTmp;
     if (viscousForce_) viscousTmp = fvc::laplacian(nuEff, U);
     const volVectorField* viscous = viscousForce_ ? &viscousTmp() : nullptr;
     // the drag (kept apart for the conservation check) and the other fluid forces, per share
-    List<vector> drag(n, Zero), force(n, Zero);
+    List<vector>&drag = dragAt_, &force = forceAt_;
+    drag.setSize(n);
+    force.setSize(n);
+    drag = Zero;
+    force = Zero;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
         for (label s = start_[i]; s < start_[i + 1]; ++s) {
@@ -495,7 +588,10 @@ void ParticleCoupling::giveLoads(const volVectorField& U, const volScalarField& 
         Pstream::listCombineScatter(*l);
     }
 
-    std::vector<dem::Vec3> F(n), T(n, dem::Vec3::Zero());
+    std::vector<dem::Vec3>& F = F_;
+    std::vector<dem::Vec3>& T = T_;
+    F.resize(n);
+    T.assign(n, dem::Vec3::Zero());
     dragOnParticles_ = Zero;
     totalLoad_ = Zero;
     meanSlip_ = Zero;

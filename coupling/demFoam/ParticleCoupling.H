@@ -17,6 +17,7 @@
 
 #include "DragLaw.hpp"
 #include "core/Types.hpp"
+#include "fluid/FluidCoupling.hpp"
 
 #include "boundBox.H"
 #include "fvCFD.H"
@@ -86,8 +87,19 @@ class ParticleCoupling {
     /// are shares[first, end)).
     static void addShare(std::vector<Share>& shares, std::size_t first, Foam::label cell,
                          Foam::scalar w);
-    /// Spacing of particle i's sample lattice (FluidCoupling.hpp: volumeSamplePoints).
-    double samplePitch(const dem::ParticleStore& p, std::size_t i) const;
+    /// Per thread of map(): the shares of its particles, one after another, and one particle's
+    /// sample points. Apart in memory, so that threads filling them share no cache line.
+    struct alignas(64) ThreadScratch {
+        std::vector<Share> shares;
+        std::vector<double> x, y, z, in; ///< one particle's points, and which are in a cell
+    };
+    /// Particle i's shares of its cells, one per sample point found on this rank (to be scaled
+    /// by 1 / the points found on all ranks), appended to scratch.shares from the centre's
+    /// cell c0. Returns the points found; or, without `search`, -1 (and appends nothing) where
+    /// a point is not in c0 or a cell sharing a vertex with it, for which OpenFOAM's search
+    /// of the whole mesh is needed (one thread only). Threads may call it together.
+    Foam::label shareParticle(const dem::ParticleStore& p, std::size_t i, Foam::label c0,
+                              bool search, ThreadScratch& scratch) const;
     /// The cell holding x (-1: none on this rank), searched from `hint` and the cells that
     /// share a vertex with it first.
     Foam::label locate(const Foam::point& x, Foam::label hint) const;
@@ -104,9 +116,6 @@ class ParticleCoupling {
     unsigned facesWithin(Foam::label c, const Foam::point& x, Foam::scalar r) const;
     /// Whether x lies beyond any of the faces of c marked in `faces` (inCell on those).
     bool beyondAny(const Foam::point& x, Foam::label c, unsigned faces) const;
-    /// The farthest of particle i's sample points pts[first[i], first[i + 1]) from its centre.
-    static double spread(const std::vector<dem::Vec3>& pts, const std::vector<std::size_t>& first,
-                         std::size_t i, const dem::Vec3& centre);
     /// The first of c's planes (an index into planes_) that x lies beyond; -1 if none.
     Foam::label faceBeyond(const Foam::point& x, Foam::label c) const;
     /// Fills planes_ and near_ from the mesh (once: the mesh does not move).
@@ -122,8 +131,9 @@ class ParticleCoupling {
     };
     std::vector<Foam::label> planeStart_; ///< planes of cell c: [planeStart_[c], [c + 1])
     std::vector<FacePlane> planes_;
-    Foam::boundBox bounds_;              ///< of this rank's cells, a little inflated
-    std::vector<Foam::label> nearStart_; ///< cells sharing a vertex with c, face neighbours first
+    Foam::boundBox bounds_;                ///< of this rank's cells, a little inflated
+    Foam::tensorField reconstructInverse_; ///< fvc::reconstruct's per-cell inverse
+    std::vector<Foam::label> nearStart_;   ///< cells sharing a vertex with c, face neighbours first
     std::vector<Foam::label> near_;
 
     const Foam::fvMesh& mesh_;
@@ -132,6 +142,7 @@ class ParticleCoupling {
     Foam::vector g_;
     std::unique_ptr<DragLaw> drag_;
     Foam::word model_;                 ///< centre | divided | smoothed
+    bool centreOnly_ = false;          ///< model_ is centre
     Foam::label samples_ = 3;          ///< lattice points across a particle (divided, smoothed)
     Foam::scalar smoothingLength_ = 0; ///< smoothed: diffusion length, m
     Foam::scalar alphaMin_ = 0.3;      ///< lower bound of the void fraction
@@ -150,11 +161,15 @@ class ParticleCoupling {
     std::vector<dem::ParticleId> hintId_;
     std::vector<Foam::label> hintCell_;
     // scratch of map(), kept for its capacity
-    std::vector<dem::Vec3> pts_;
-    std::vector<std::size_t> firstPoint_;
-    std::vector<Foam::label> cellOfPoint_, centreCell_;
-    std::vector<std::vector<dem::Vec3>> threadPoints_;
-    std::vector<std::vector<Share>> threadShares_;
+    std::vector<dem::SampleLattice> lattices_; ///< the unit sphere's, then each shape's
+    std::vector<Foam::label> centreCell_;
+    std::vector<char> deferred_; ///< particle i was mapped on one thread, after the others
+    std::vector<ThreadScratch> threads_;
+    ThreadScratch late_;
+    // scratch of giveLoads()
+    Foam::vectorField gradP_;
+    Foam::List<Foam::vector> dragAt_, forceAt_;
+    std::vector<dem::Vec3> F_, T_;
     Foam::scalarField solid_; ///< particle volume per cell, m^3 (before smoothing and bound)
     Foam::scalarField KslV_;  ///< sum w K per cell, N s/m
     Foam::vectorField KvV_;   ///< sum w K v per cell

@@ -27,11 +27,32 @@ Description
 #include "core/Error.hpp"
 #include "sim/CaseRun.hpp"
 
+#include <chrono>
 #include <cstdlib>
 #include <memory>
 
+namespace
+{
+// Wall seconds spent in each part of a coupled run, said at the end: where a run's time goes
+// is the first question when it is slow
+struct PhaseTimes
+{
+    using clock = std::chrono::steady_clock;
+    clock::time_point mark = clock::now();
+    double fluid = 0, dem = 0, map = 0, loads = 0, start = 0;
+    // the seconds since the last call, added to `to`
+    void add(double& to)
+    {
+        const clock::time_point now = clock::now();
+        to += std::chrono::duration<double>(now - mark).count();
+        mark = now;
+    }
+};
+}
+
 int main(int argc, char* argv[])
 {
+    PhaseTimes times;
     argList::addNote("Transient incompressible CFD-DEM solver (OpenFOAM fluid, DEMFoam particles)");
 
     #include "setRootCase.H"
@@ -130,6 +151,7 @@ int main(int argc, char* argv[])
     label stepsSinceExchange = 0;
 
     Info<< "\nStarting time loop\n" << endl;
+    times.add(times.start);
     while (runTime.run())
     {
         ++runTime;
@@ -153,6 +175,7 @@ int main(int argc, char* argv[])
         }
 
         Umean += U;
+        times.add(times.fluid);
         if (++stepsSinceExchange >= coupling.interval() || !runTime.run())
         {
             Umean /= scalar(stepsSinceExchange);
@@ -167,6 +190,7 @@ int main(int argc, char* argv[])
             }
             Umean *= 0.0;
             stepsSinceExchange = 0;
+            times.add(times.loads);
 
             try
             {
@@ -176,10 +200,12 @@ int main(int argc, char* argv[])
             {
                 FatalErrorInFunction << e.what() << exit(FatalError);
             }
+            times.add(times.dem);
             coupling.map(U, laminarTransport.nu()());
             coupling.checkRelaxation(coupling.interval()*runTime.deltaTValue());
             coupling.setFields(voidfractionNext, Ksl, Us);
             coupling.report(Info);
+            times.add(times.map);
         }
 
         // a stop signal on any rank stops all of them, at this time
@@ -206,6 +232,10 @@ int main(int argc, char* argv[])
     }
 
     demRun.finish();
+    times.add(times.fluid); // the last writes
+    Info<< "Wall clock (s, rank 0): start " << times.start << ", fluid and writes " << times.fluid
+        << ", DEM " << times.dem << ", mapping " << times.map << ", loads " << times.loads
+        << nl;
     Info<< "End\n" << endl;
     return 0;
 }

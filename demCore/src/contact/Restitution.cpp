@@ -44,6 +44,35 @@ template <class F> double bisect(F f, double target, double lo, double hi) {
     }
     return 0.5 * (lo + hi);
 }
+
+// The root of f = target for f decreasing on [lo, hi], by regula falsi with the Illinois
+// halving: superlinear, so about a fifth of bisection's evaluations where each is an ODE
+// integration. Still bracketed: it cannot leave [lo, hi].
+template <class F> double illinois(F f, double target, double lo, double hi) {
+    double flo = f(lo) - target, fhi = f(hi) - target;
+    if (!(flo > 0)) return lo;
+    if (!(fhi < 0)) return hi;
+    int kept = 0; // which end stayed last time: +1 lo, -1 hi
+    double x = lo;
+    for (int it = 0; it < 200; ++it) {
+        const double previous = x;
+        x = hi - fhi * (hi - lo) / (fhi - flo);
+        const double fx = f(x) - target;
+        if (fx == 0) return x;
+        if (fx > 0) {
+            lo = x, flo = fx;
+            if (kept == -1) fhi *= 0.5;
+            kept = -1;
+        } else {
+            hi = x, fhi = fx;
+            if (kept == 1) flo *= 0.5;
+            kept = 1;
+        }
+        if (std::abs(x - previous) < 1e-13 * (1.0 + std::abs(x)) || hi - lo < 1e-13 * (1.0 + hi))
+            break;
+    }
+    return x;
+}
 } // namespace
 
 double linearDampingRatio(double e) {
@@ -65,7 +94,9 @@ HertzCollision dimensionlessHertzCollision(double alpha) {
     double sMax = 0.0, fMax = 0.0;
     auto acc = [alpha](double s_, double u_) {
         const double sp = s_ > 0.0 ? s_ : 0.0;
-        const double f = std::pow(sp, 1.5) + alpha * std::pow(sp, 0.25) * u_;
+        // s^1.5 and s^0.25 by square roots: a few times cheaper than pow
+        const double root = std::sqrt(sp);
+        const double f = sp * root + alpha * std::sqrt(root) * u_;
         return f > 0.0 ? -f : 0.0;
     };
     for (int it = 0; it < 10000000; ++it) {
@@ -88,14 +119,14 @@ HertzCollision dimensionlessHertzCollision(double alpha) {
 double hertzDampingAlpha(double e) {
     if (!(e > 0.0 && e <= 1.0)) throw std::invalid_argument("restitution must be in (0, 1]");
     if (e == 1.0) return 0.0;
-    // the integration costs a few ms: cache per requested restitution
+    // each integration costs about a millisecond: cache per requested restitution
     static std::mutex m;
     static std::map<double, double> cache;
     std::lock_guard<std::mutex> lock(m);
     auto it = cache.find(e);
     if (it != cache.end()) return it->second;
-    const double a =
-        bisect([](double al) { return dimensionlessHertzCollision(al).restitution; }, e, 0.0, 20.0);
+    const double a = illinois([](double al) { return dimensionlessHertzCollision(al).restitution; },
+                              e, 0.0, 20.0);
     cache[e] = a;
     return a;
 }

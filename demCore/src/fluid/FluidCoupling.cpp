@@ -2,6 +2,7 @@
 
 #include "core/Error.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace dem {
@@ -11,16 +12,12 @@ double particleVolume(const ParticleStore& p, std::size_t i) {
     return p.shapes[static_cast<std::size_t>(p.shape[i])].properties.volume;
 }
 
-std::size_t volumeSamplePoints(const ParticleStore& p, std::size_t i, int perAxis,
-                               std::vector<Vec3>& out) {
-    const std::size_t before = out.size();
-    const Superquadric* s =
-        p.isSphere(i) ? nullptr : &p.shapes[static_cast<std::size_t>(p.shape[i])].geometry;
-    const Vec3 half = s ? s->halfAxes : Vec3::Constant(p.radius[i]);
-    const Mat3 R = p.q[i].toRotationMatrix();
+SampleLattice sampleLattice(const Vec3& half, const Superquadric* s, int perAxis) {
+    SampleLattice lattice;
     // cell-centred lattice: perAxis cells across the longest axis, as many of the same size
     // across the others as fit
     const double h = 2.0 * half.maxCoeff() / std::max(perAxis, 1);
+    lattice.pitch = h;
     int n[3];
     for (int k = 0; k < 3; ++k)
         n[k] = std::max(1, static_cast<int>(std::lround(2.0 * half[k] / h)));
@@ -32,10 +29,24 @@ std::size_t volumeSamplePoints(const ParticleStore& p, std::size_t i, int perAxi
                                 (c + 0.5) / n[2] * 2.0 * half[2] - half[2]);
                 const bool inside =
                     s ? s->insideFunction(body) <= 1.0 : body.squaredNorm() <= half[0] * half[0];
-                if (inside) out.push_back(p.x[i] + R * body);
+                if (inside) lattice.offsets.push_back(body);
             }
-    if (out.size() == before) out.push_back(p.x[i]);
-    return out.size() - before;
+    if (lattice.offsets.empty()) lattice.offsets.push_back(Vec3::Zero());
+    for (const Vec3& o : lattice.offsets)
+        lattice.spread = std::max(lattice.spread, o.norm());
+    return lattice;
+}
+
+std::size_t volumeSamplePoints(const ParticleStore& p, std::size_t i, int perAxis,
+                               std::vector<Vec3>& out) {
+    const Superquadric* s =
+        p.isSphere(i) ? nullptr : &p.shapes[static_cast<std::size_t>(p.shape[i])].geometry;
+    const Vec3 half = s ? s->halfAxes : Vec3::Constant(p.radius[i]);
+    const SampleLattice lattice = sampleLattice(half, s, perAxis);
+    const Mat3 R = p.q[i].toRotationMatrix();
+    for (const Vec3& o : lattice.offsets)
+        out.push_back(p.x[i] + R * o);
+    return lattice.offsets.size();
 }
 
 void setFluidLoads(ParticleStore& p, const std::vector<Vec3>& force,
