@@ -107,7 +107,9 @@ void ParticleCoupling::map(const volVectorField& U, const volScalarField& nu) {
         const auto it = byId.find(p.id[i]); // a read: the map is not changed meanwhile
         return it == byId.end() ? -1 : it->second;
     };
-    List<scalar> found(n, 0.0);
+    List<scalar>& found = found_;
+    found.setSize(n);
+    found = 0.0;
     std::vector<label>& centreCell = centreCell_;
     centreCell.assign(n, kUnknown);
     deferred_.assign(n, 0);
@@ -212,16 +214,22 @@ void ParticleCoupling::map(const volVectorField& U, const volScalarField& nu) {
         eps = max(1.0 - s, alphaMin_);
     }
     // the fluid state at each particle (summed over ranks)
-    List<scalar> epsAt(n, 0.0), nuAt(n, 0.0);
-    List<vector> UAt(n, Zero);
+    List<scalar>& epsAt = epsAt_;
+    List<scalar>& nuAt = nuAt_;
+    List<vector>& UAt = UAt_;
+    epsAt.setSize(n), nuAt.setSize(n), UAt.setSize(n);
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = 0; i < n; ++i) {
+        scalar e = 0, v = 0;
+        vector u = Zero;
         for (label s = start_[i]; s < start_[i + 1]; ++s) {
             const Share& sh = shares_[s];
-            epsAt[i] += sh.weight * eps[sh.cell];
-            UAt[i] += sh.weight * U[sh.cell];
-            nuAt[i] += sh.weight * nu[sh.cell];
+            e += sh.weight * eps[sh.cell];
+            u += sh.weight * U[sh.cell];
+            v += sh.weight * nu[sh.cell];
         }
+        epsAt[i] = e, UAt[i] = u, nuAt[i] = v;
+    }
     Pstream::listCombineGather(epsAt, plusEqOp<scalar>());
     Pstream::listCombineScatter(epsAt);
     Pstream::listCombineGather(UAt, plusEqOp<vector>());
@@ -288,17 +296,26 @@ label ParticleCoupling::shareParticle(const dem::ParticleStore& p, std::size_t i
     }
     const dem::SampleLattice& lattice = lattices_[static_cast<std::size_t>(p.shape[i] + 1)];
     const double scale = p.isSphere(i) ? p.radius[i] : 1.0;
-    const dem::Mat3 R = p.q[i].toRotationMatrix();
-    // the points as three coordinate arrays: each test below runs over all of them at once
+    // the points as three coordinate arrays: each test below runs over all of them at once. A
+    // sphere's lattice is not turned with it (its orientation changes nothing of its volume):
+    // its points are the centre plus the unit sphere's scaled by the radius
     const std::size_t m = lattice.offsets.size();
     scratch.x.resize(m), scratch.y.resize(m), scratch.z.resize(m), scratch.in.resize(m);
     double* const X = scratch.x.data();
     double* const Y = scratch.y.data();
     double* const Z = scratch.z.data();
     double* const in = scratch.in.data();
-    for (std::size_t k = 0; k < m; ++k) {
-        const dem::Vec3 w = p.x[i] + R * (scale * lattice.offsets[k]);
-        X[k] = w.x(), Y[k] = w.y(), Z[k] = w.z();
+    if (p.isSphere(i)) {
+        for (std::size_t k = 0; k < m; ++k) {
+            const dem::Vec3 w = p.x[i] + scale * lattice.offsets[k];
+            X[k] = w.x(), Y[k] = w.y(), Z[k] = w.z();
+        }
+    } else {
+        const dem::Mat3 R = p.q[i].toRotationMatrix();
+        for (std::size_t k = 0; k < m; ++k) {
+            const dem::Vec3 w = p.x[i] + R * lattice.offsets[k];
+            X[k] = w.x(), Y[k] = w.y(), Z[k] = w.z();
+        }
     }
     const point centre = toFoam(p.x[i]);
     // a sub-point stands for a small cube of the particle, of side h (the lattice spacing):
@@ -309,7 +326,8 @@ label ParticleCoupling::shareParticle(const dem::ParticleStore& p, std::size_t i
     // (or behind it), with a margin far above round-off, can have a point beyond them or a
     // cube across them: the others need no test, which gives the same cells and shares
     const scalar reach = lattice.spread * scale + 0.5 * h;
-    auto inMask = [](unsigned mask, label slot) { return slot >= 32 || ((mask >> slot) & 1u); };
+    const scalar within = reach * (1 + 1e-6) + 1e-9 * reach;
+    std::vector<label>& near = scratch.faces; // the faces of the cell within reach
 
     // The points still to place are [0, left): those in cell c are placed at once, the rest
     // kept at the front, and the cell of the first of them is the next c.
@@ -319,14 +337,18 @@ label ParticleCoupling::shareParticle(const dem::ParticleStore& p, std::size_t i
     // c was found for point 0, which is then placed there whatever the face planes say (OpenFOAM's
     // own search may disagree with them by round-off, and each pass must place one point)
     bool forced = false;
+    // c is only a guess for point 0: the cell across the face of the last cell it lies beyond
+    // (right but at corners); where wrong, the next cell is searched for
+    bool guessed = false, guessWrong = false;
     while (left > 0) {
         if (c >= 0) {
-            const unsigned mask = facesWithin(c, centre, reach);
             for (std::size_t k = 0; k < left; ++k)
                 in[k] = 1.0;
+            near.clear();
             for (label f = planeStart_[c]; f < planeStart_[c + 1]; ++f) {
-                if (!inMask(mask, f - planeStart_[c])) continue;
                 const FacePlane& face = planes_[f];
+                if (((face.centre - centre) & face.normal) >= within) continue;
+                near.push_back(f);
                 const double ax = face.area.x(), ay = face.area.y(), az = face.area.z();
                 const double cx = face.centre.x(), cy = face.centre.y(), cz = face.centre.z();
                 // OpenFOAM's face-plane test (polyMesh::FACE_PLANES), the same arithmetic
@@ -335,6 +357,7 @@ label ParticleCoupling::shareParticle(const dem::ParticleStore& p, std::size_t i
                         ax * (X[k] - cx) + ay * (Y[k] - cy) + az * (Z[k] - cz) > 0 ? 0.0 : in[k];
             }
             if (forced) in[0] = 1.0;
+            guessWrong = guessed && in[0] == 0.0;
             double here = 0;
             for (std::size_t k = 0; k < left; ++k)
                 here += in[k];
@@ -342,9 +365,9 @@ label ParticleCoupling::shareParticle(const dem::ParticleStore& p, std::size_t i
                 // the cubes of the points here spill across the faces to other cells (not
                 // across walls or into another rank's cells: there the cube stays here)
                 double own = here;
-                for (label f = planeStart_[c]; f < planeStart_[c + 1]; ++f) {
+                for (const label f : near) {
                     const FacePlane& face = planes_[f];
-                    if (face.other < 0 || !inMask(mask, f - planeStart_[c])) continue;
+                    if (face.other < 0) continue;
                     const double nx = face.normal.x(), ny = face.normal.y(), nz = face.normal.z();
                     const double cx = face.centre.x(), cy = face.centre.y(), cz = face.centre.z();
                     double spill = 0;
@@ -370,8 +393,18 @@ label ParticleCoupling::shareParticle(const dem::ParticleStore& p, std::size_t i
             }
             if (left == 0) break;
         }
-        // the cell of the first point not placed, searched from the centre's cell
+        // the cell of the first point not placed: first the guess, then a search from the
+        // centre's cell
         const point x0(X[0], Y[0], Z[0]);
+        if (c >= 0 && !guessWrong) {
+            const label beyond = faceBeyond(x0, c);
+            if (beyond >= 0 && planes_[beyond].other >= 0) {
+                c = planes_[beyond].other;
+                guessed = true, forced = false;
+                continue;
+            }
+        }
+        guessed = false;
         label next = c0 >= 0 ? nearCell(x0, c0) : kUnknown;
         if (next == kUnknown) {
             if (!search) {
@@ -444,28 +477,6 @@ void ParticleCoupling::cacheCells() {
                 if (seen[n] != c) seen[n] = c, near_.push_back(n);
         nearStart_.push_back(static_cast<label>(near_.size()));
     }
-}
-
-unsigned ParticleCoupling::facesWithin(label c, const point& x, scalar r) const {
-    const label nFaces = planeStart_[c + 1] - planeStart_[c];
-    if (nFaces > 32) return ~0u;
-    const scalar reach = r * (1 + 1e-6) + 1e-9 * r;
-    unsigned mask = 0;
-    for (label f = 0; f < nFaces; ++f) {
-        const FacePlane& face = planes_[planeStart_[c] + f];
-        if (((face.centre - x) & face.normal) < reach) mask |= 1u << f;
-    }
-    return mask;
-}
-
-bool ParticleCoupling::beyondAny(const point& x, label c, unsigned faces) const {
-    const label nFaces = planeStart_[c + 1] - planeStart_[c];
-    for (label f = 0; f < nFaces; ++f) {
-        if (f < 32 && !((faces >> f) & 1u)) continue;
-        const FacePlane& face = planes_[planeStart_[c] + f];
-        if ((face.area & (x - face.centre)) > 0) return true;
-    }
-    return false;
 }
 
 label ParticleCoupling::faceBeyond(const point& x, label c) const {
@@ -572,16 +583,17 @@ void ParticleCoupling::giveLoads(const volVectorField& U, const volScalarField& 
     List<vector>&drag = dragAt_, &force = forceAt_;
     drag.setSize(n);
     force.setSize(n);
-    drag = Zero;
-    force = Zero;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
+        vector d = Zero, f = Zero;
         for (label s = start_[i]; s < start_[i + 1]; ++s) {
             const Share& sh = shares_[s];
-            drag[i] += sh.weight * K_[i] * (U[sh.cell] - toFoam(v_[i]));
-            if (pressureForce_) force[i] -= sh.weight * rho_ * volume_[i] * gradP[sh.cell];
-            if (viscous) force[i] += sh.weight * rho_ * volume_[i] * (*viscous)[sh.cell];
+            d += sh.weight * K_[i] * (U[sh.cell] - toFoam(v_[i]));
+            if (pressureForce_) f -= sh.weight * rho_ * volume_[i] * gradP[sh.cell];
+            if (viscous) f += sh.weight * rho_ * volume_[i] * (*viscous)[sh.cell];
         }
+        drag[i] = d;
+        force[i] = f;
     }
     for (List<vector>* l : {&drag, &force}) {
         Pstream::listCombineGather(*l, plusEqOp<vector>());
@@ -592,6 +604,14 @@ void ParticleCoupling::giveLoads(const volVectorField& U, const volScalarField& 
     std::vector<dem::Vec3>& T = T_;
     F.resize(n);
     T.assign(n, dem::Vec3::Zero());
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        vector f = drag[i] + force[i];
+        // buoyancy: p carries no hydrostatic part, so the weight of displaced fluid is explicit
+        if (pressureForce_ && inMesh_[i]) f -= rho_ * volume_[i] * g_;
+        F[i] = toDem(f);
+    }
+    // the sums on one thread, in particle order: the same to the last bit on any thread count
     dragOnParticles_ = Zero;
     totalLoad_ = Zero;
     meanSlip_ = Zero;
@@ -601,12 +621,8 @@ void ParticleCoupling::giveLoads(const volVectorField& U, const volScalarField& 
             meanSlip_ += drag[i] / K_[i];
             ++withDrag;
         }
-        vector f = drag[i] + force[i];
-        // buoyancy: p carries no hydrostatic part, so the weight of displaced fluid is explicit
-        if (pressureForce_ && inMesh_[i]) f -= rho_ * volume_[i] * g_;
-        F[i] = toDem(f);
         dragOnParticles_ += drag[i];
-        totalLoad_ += f;
+        totalLoad_ += toFoam(F[i]);
     }
     if (withDrag) meanSlip_ /= scalar(withDrag);
     dem::setFluidLoads(ps, F, T);

@@ -92,6 +92,7 @@ class ParticleCoupling {
     struct alignas(64) ThreadScratch {
         std::vector<Share> shares;
         std::vector<double> x, y, z, in; ///< one particle's points, and which are in a cell
+        std::vector<Foam::label> faces;  ///< the faces of one cell that its points may cross
     };
     /// Particle i's shares of its cells, one per sample point found on this rank (to be scaled
     /// by 1 / the points found on all ranks), appended to scratch.shares from the centre's
@@ -110,12 +111,6 @@ class ParticleCoupling {
     /// OpenFOAM's face-plane test (polyMesh::FACE_PLANES, the same arithmetic) on the
     /// planes_ of cell c.
     bool inCell(const Foam::point& x, Foam::label c) const;
-    /// Bit f set for each face f of cell c (its first 32; all bits where it has more) that is
-    /// closer to x than r, with a margin far above round-off: a point within r of x can only
-    /// be beyond those.
-    unsigned facesWithin(Foam::label c, const Foam::point& x, Foam::scalar r) const;
-    /// Whether x lies beyond any of the faces of c marked in `faces` (inCell on those).
-    bool beyondAny(const Foam::point& x, Foam::label c, unsigned faces) const;
     /// The first of c's planes (an index into planes_) that x lies beyond; -1 if none.
     Foam::label faceBeyond(const Foam::point& x, Foam::label c) const;
     /// Fills planes_ and near_ from the mesh (once: the mesh does not move).
@@ -166,6 +161,8 @@ class ParticleCoupling {
     std::vector<char> deferred_; ///< particle i was mapped on one thread, after the others
     std::vector<ThreadScratch> threads_;
     ThreadScratch late_;
+    Foam::List<Foam::scalar> found_, epsAt_, nuAt_;
+    Foam::List<Foam::vector> UAt_;
     // scratch of giveLoads()
     Foam::vectorField gradP_;
     Foam::List<Foam::vector> dragAt_, forceAt_;

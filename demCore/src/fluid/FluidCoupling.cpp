@@ -8,7 +8,7 @@
 namespace dem {
 
 double particleVolume(const ParticleStore& p, std::size_t i) {
-    if (p.isSphere(i)) return 4.0 / 3.0 * kPi * std::pow(p.radius[i], 3);
+    if (p.isSphere(i)) return 4.0 / 3.0 * kPi * (p.radius[i] * p.radius[i] * p.radius[i]);
     return p.shapes[static_cast<std::size_t>(p.shape[i])].properties.volume;
 }
 
@@ -58,7 +58,9 @@ void setFluidLoads(ParticleStore& p, const std::vector<Vec3>& force,
     // the force array holds the loads of the step just ended, which the next step's first half
     // kick takes: swap the fluid's part there too, so the new load acts over exactly the
     // interval it was given for (the impulse is then F times the interval, as the fluid's)
-    for (std::size_t i = 0; i < p.nOwned(); ++i) {
+    const std::size_t n = p.nOwned();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
         p.force[i] += force[i] - p.fluidForce[i];
         p.torque[i] += torque[i] - p.fluidTorque[i];
         p.fluidForce[i] = force[i];
