@@ -127,8 +127,7 @@ void ParticleCoupling::map(const volVectorField& U, const volScalarField& nu) {
         for (std::size_t i = begin; i < end; ++i) {
             volume_[i] = dem::particleVolume(p, i);
             v_[i] = p.v[i];
-            const label hint = lastCell(i);
-            const label c0 = hint >= 0 ? nearCell(toFoam(p.x[i]), hint) : kUnknown;
+            label c0 = lastCell(i); // the centre's cell, once shareParticle has found it
             const label count = c0 >= 0 ? shareParticle(p, i, c0, false, mine) : -1;
             if (count < 0) {
                 deferred_[i] = 1;
@@ -285,11 +284,13 @@ void ParticleCoupling::addShare(std::vector<Share>& shares, std::size_t first, l
     shares.push_back({cell, w});
 }
 
-label ParticleCoupling::shareParticle(const dem::ParticleStore& p, std::size_t i, label c0,
+label ParticleCoupling::shareParticle(const dem::ParticleStore& p, std::size_t i, label& c0,
                                       bool search, ThreadScratch& scratch) const {
     std::vector<Share>& out = scratch.shares;
     const std::size_t first = out.size();
     if (centreOnly_) {
+        if (!search) c0 = nearCell(toFoam(p.x[i]), c0);
+        if (c0 == kUnknown) return -1;
         if (c0 < 0) return 0;
         out.push_back({c0, 1.0});
         return 1;
@@ -340,14 +341,23 @@ label ParticleCoupling::shareParticle(const dem::ParticleStore& p, std::size_t i
     // c is only a guess for point 0: the cell across the face of the last cell it lies beyond
     // (right but at corners); where wrong, the next cell is searched for
     bool guessed = false, guessWrong = false;
+    // c0 is only the last map's cell of the centre: if the centre has left it (beyond one of
+    // its faces, found in the first pass over them), the centre's cell is searched for first
+    bool centreUnsure = !search;
     while (left > 0) {
         if (c >= 0) {
             for (std::size_t k = 0; k < left; ++k)
                 in[k] = 1.0;
             near.clear();
+            bool centreLeft = false;
             for (label f = planeStart_[c]; f < planeStart_[c + 1]; ++f) {
                 const FacePlane& face = planes_[f];
-                if (((face.centre - centre) & face.normal) >= within) continue;
+                const scalar distance = (face.centre - centre) & face.normal;
+                if (centreUnsure && distance < 0) {
+                    centreLeft = true;
+                    break;
+                }
+                if (distance >= within) continue;
                 near.push_back(f);
                 const double ax = face.area.x(), ay = face.area.y(), az = face.area.z();
                 const double cx = face.centre.x(), cy = face.centre.y(), cz = face.centre.z();
@@ -355,6 +365,15 @@ label ParticleCoupling::shareParticle(const dem::ParticleStore& p, std::size_t i
                 for (std::size_t k = 0; k < left; ++k)
                     in[k] =
                         ax * (X[k] - cx) + ay * (Y[k] - cy) + az * (Z[k] - cz) > 0 ? 0.0 : in[k];
+            }
+            if (centreUnsure) {
+                centreUnsure = false;
+                if (centreLeft) {
+                    // nothing is placed yet: start again from the centre's cell
+                    c0 = c = nearCell(centre, c0);
+                    if (c0 == kUnknown) return -1;
+                    continue;
+                }
             }
             if (forced) in[0] = 1.0;
             guessWrong = guessed && in[0] == 0.0;

@@ -95,11 +95,13 @@ class ParticleCoupling {
         std::vector<Foam::label> faces;  ///< the faces of one cell that its points may cross
     };
     /// Particle i's shares of its cells, one per sample point found on this rank (to be scaled
-    /// by 1 / the points found on all ranks), appended to scratch.shares from the centre's
-    /// cell c0. Returns the points found; or, without `search`, -1 (and appends nothing) where
-    /// a point is not in c0 or a cell sharing a vertex with it, for which OpenFOAM's search
-    /// of the whole mesh is needed (one thread only). Threads may call it together.
-    Foam::label shareParticle(const dem::ParticleStore& p, std::size_t i, Foam::label c0,
+    /// by 1 / the points found on all ranks), appended to scratch.shares. c0: with `search`,
+    /// the cell of the centre (-1: none on this rank); without, the cell it was in at the last
+    /// map (>= 0), which becomes the centre's cell now. Returns the points found; or, without
+    /// `search`, -1 (and appends nothing) where the centre or a point is not in c0 or a cell
+    /// sharing a vertex with it, for which OpenFOAM's search of the whole mesh is needed (one
+    /// thread only). Threads may call it together.
+    Foam::label shareParticle(const dem::ParticleStore& p, std::size_t i, Foam::label& c0,
                               bool search, ThreadScratch& scratch) const;
     /// The cell holding x (-1: none on this rank), searched from `hint` and the cells that
     /// share a vertex with it first.
