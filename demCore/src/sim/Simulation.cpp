@@ -417,6 +417,15 @@ void Simulation::wallContacts() {
                 const auto w = static_cast<std::size_t>(wc.wall);
                 const Wall& wall = *walls[w];
                 const int nt = wall.touchesOf(p, i, touch);
+                if (nt == 0) {
+                    // most candidates touch nothing (they are within the skin): forget the
+                    // touches that ended, without building and copying a fresh set
+                    bool any = false;
+                    for (const WallTouchHistory& h : wc.touch)
+                        any = any || h.element >= 0;
+                    if (any) wc.touch = {};
+                    continue;
+                }
                 std::array<WallTouchHistory, Wall::kMaxTouches> next{};
                 const std::array<int, Wall::kMaxTouches> from = matchTouches(wall, touch, nt, wc);
                 for (int k = 0; k < nt; ++k) {
