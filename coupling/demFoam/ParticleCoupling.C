@@ -459,23 +459,8 @@ void ParticleCoupling::cacheCells() {
     // fvc::reconstruct's inverse of sum S_f S_f / |S_f| over each cell's faces (boundary
     // faces too; empty ones have none), inverted by OpenFOAM's inv, which takes care of the
     // direction a 2-D mesh lacks
-    {
-        tensorField sum(mesh_.nCells(), Zero);
-        const surfaceVectorField& S = mesh_.Sf();
-        const surfaceScalarField& magS = mesh_.magSf();
-        forAll(mesh_.owner(), f) {
-            const tensor t = S[f] * S[f] / magS[f];
-            sum[mesh_.owner()[f]] += t;
-            sum[mesh_.neighbour()[f]] += t;
-        }
-        forAll(mesh_.boundary(), patch) {
-            const labelUList& fc = mesh_.boundary()[patch].faceCells();
-            const vectorField& pS = S.boundaryField()[patch];
-            const scalarField& pMag = magS.boundaryField()[patch];
-            forAll(fc, k) sum[fc[k]] += pS[k] * pS[k] / pMag[k];
-        }
-        reconstructInverse_ = inv(sum);
-    }
+    reconstructInverse_ =
+        inv(fvc::surfaceSum(mesh_.Sf() * mesh_.Sf() / mesh_.magSf())().primitiveField());
     std::vector<label> seen(cells.size(), -1);
     forAll(cells, c) {
         for (const label f : cells[c]) {
@@ -574,27 +559,8 @@ void ParticleCoupling::giveLoads(const volVectorField& U, const volScalarField& 
     // the pressure gradient from the face gradients (fvc::reconstruct, with its mesh-only
     // inverse cached): sum over a cell's faces of S_f snGrad(p)_f, times the inverse of
     // sum S_f S_f / |S_f|
-    const surfaceScalarField snGradP(fvc::snGrad(p));
     vectorField& gradP = gradP_;
-    gradP.setSize(mesh_.nCells());
-    gradP = Zero;
-    {
-        const labelUList& owner = mesh_.owner();
-        const labelUList& neighbour = mesh_.neighbour();
-        const surfaceVectorField& Sf = mesh_.Sf();
-        forAll(owner, f) {
-            const vector v = Sf[f] * snGradP[f];
-            gradP[owner[f]] += v;
-            gradP[neighbour[f]] += v;
-        }
-        forAll(mesh_.boundary(), patch) {
-            const labelUList& cells = mesh_.boundary()[patch].faceCells();
-            const vectorField& pSf = Sf.boundaryField()[patch];
-            const scalarField& pGrad = snGradP.boundaryField()[patch];
-            forAll(cells, k) gradP[cells[k]] += pSf[k] * pGrad[k];
-        }
-        gradP = reconstructInverse_ & gradP;
-    }
+    gradP = reconstructInverse_ & fvc::surfaceSum(mesh_.Sf() * fvc::snGrad(p))().primitiveField();
     tmp<volVectorField> viscousTmp;
     if (viscousForce_) viscousTmp = fvc::laplacian(nuEff, U);
     const volVectorField* viscous = viscousForce_ ? &viscousTmp() : nullptr;
