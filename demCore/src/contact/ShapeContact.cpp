@@ -1,5 +1,6 @@
 #include "contact/ShapeContact.hpp"
 
+#include "contact/SupportLanes.hpp"
 #include "shapes/SupportFunction.hpp"
 
 #include <algorithm>
@@ -71,25 +72,61 @@ double outerSupport(const ContactBody& b, const Vec3& dir) {
 
 class Search {
   public:
-    Search(const ContactBody& i, const ContactBody& j, const ShapeContactSettings& s)
-        : bi_(i), bj_(j), set_(s), d_(j.x - i.x), size_(i.radius + j.radius) {}
+    /// lanes: where both bodies can take a lane, scratch for the evaluations (else nullptr)
+    Search(const ContactBody& i, const ContactBody& j, const ShapeContactSettings& s,
+           SupportLanes* lanes)
+        : bi_(i), bj_(j), set_(s), lanes_(lanes), d_(j.x - i.x), size_(i.radius + j.radius) {}
 
     Trial eval(const Vec3& u) {
         ++evaluations;
         Trial t;
-        t.u = u;
-        t.h11 = t.h12 = t.h22 = 0.0;
-        tangentBasis(u, t.t1, t.t2);
-        const double hi = addSupport(bi_, u, t.pi, t);
-        t.i11 = t.h11, t.i12 = t.h12, t.i22 = t.h22;
-        t.g = hi + addSupport(bj_, -u, t.pj, t) - d_.dot(u);
+        if (lanes_) {
+            // one lane, as the first evaluations of a batch are done (SupportLanes.hpp)
+            SupportLanes& L = *lanes_;
+            for (int a = 0; a < 3; ++a)
+                L.u[a][0] = u[a], L.d[a][0] = d_[a];
+            setLaneBody(L, 0, 0, bi_);
+            setLaneBody(L, 1, 0, bj_);
+            evaluateSupportLanes(L, 1);
+            t = fromLane(L, 0);
+        } else {
+            t.u = u;
+            t.h11 = t.h12 = t.h22 = 0.0;
+            tangentBasis(u, t.t1, t.t2);
+            const double hi = addSupport(bi_, u, t.pi, t);
+            t.i11 = t.h11, t.i12 = t.h12, t.i22 = t.h22;
+            t.g = hi + addSupport(bj_, -u, t.pj, t) - d_.dot(u);
+        }
+        if (t.g < best.g) best = t;
+        return t;
+    }
+
+    /// Lane k's evaluation as a trial.
+    static Trial fromLane(const SupportLanes& L, std::size_t k) {
+        Trial t;
+        t.u = Vec3(L.u[0][k], L.u[1][k], L.u[2][k]);
+        t.g = L.g[k];
+        t.pi = Vec3(L.p[0][0][k], L.p[0][1][k], L.p[0][2][k]);
+        t.pj = Vec3(L.p[1][0][k], L.p[1][1][k], L.p[1][2][k]);
+        t.t1 = Vec3(L.t[0][0][k], L.t[0][1][k], L.t[0][2][k]);
+        t.t2 = Vec3(L.t[1][0][k], L.t[1][1][k], L.t[1][2][k]);
+        t.h11 = L.h[0][k], t.h12 = L.h[1][k], t.h22 = L.h[2][k];
+        t.i11 = L.hi[0][k], t.i12 = L.hi[1][k], t.i22 = L.hi[2][k];
+        return t;
+    }
+
+    /// A first evaluation done elsewhere (a batch's lane), counted as this search's.
+    Trial take(const Trial& t) {
+        ++evaluations;
         if (t.g < best.g) best = t;
         return t;
     }
 
     /// Newton (or scaled gradient) phase from u. Returns true when converged or separated.
-    bool newton(const Vec3& u) {
-        Trial cur = eval(u);
+    bool newton(const Vec3& u) { return newton(eval(u)); }
+
+    /// The same from a first evaluation already made.
+    bool newton(Trial cur) {
         for (int it = 0; it < set_.maxIterations; ++it) {
             if (cur.g < 0.0) return separated = true;
             const Vec3& t1 = cur.t1;
@@ -239,34 +276,51 @@ class Search {
     const ContactBody& bi_;
     const ContactBody& bj_;
     const ShapeContactSettings& set_;
+    SupportLanes* lanes_;
     Vec3 d_;
     double size_;
 };
 
 } // namespace
 
-ShapeContact shapeContact(const ContactBody& i, const ContactBody& j, const Vec3& guess,
-                          const ShapeContactSettings& settings) {
-    ShapeContact c;
+namespace {
+
+/// Where a pair's search starts, and what the bounds of the supports say there.
+struct Start {
+    Vec3 centreLine, u;
+    bool warm;    ///< started from a guess
+    double outer; ///< g at u on bounds of the supports: < 0 means certainly apart
+};
+
+Start startOf(const ContactBody& i, const ContactBody& j, const Vec3& guess) {
+    Start st;
     const Vec3 d = j.x - i.x;
     const double dist = d.norm();
-    const Vec3 centreLine = dist > 0.0 ? Vec3(d / dist) : Vec3::UnitZ();
+    st.centreLine = dist > 0.0 ? Vec3(d / dist) : Vec3::UnitZ();
     const double gn = guess.norm();
-    const Vec3 start = gn > 0.0 ? Vec3(guess / gn) : centreLine;
-
+    st.warm = gn > 0.0;
+    st.u = st.warm ? Vec3(guess / gn) : st.centreLine;
     // A warm start that separated the bodies last step usually still does: test it on bounds
     // of the supports first, which needs no powers (most pairs of a dense bed are apart).
-    const double outer = outerSupport(i, start) + outerSupport(j, -start) - d.dot(start);
-    if (outer < 0.0) {
-        c.overlap = outer;
-        c.normal = -start;
-        return c;
-    }
-    Search s(i, j, settings);
-    bool ok = s.newton(start);
+    st.outer = outerSupport(i, st.u) + outerSupport(j, -st.u) - d.dot(st.u);
+    return st;
+}
+
+ShapeContact apart(const Start& st) {
+    ShapeContact c;
+    c.overlap = st.outer;
+    c.normal = -st.u;
+    return c;
+}
+
+/// The search from its first evaluation to the end, and its result.
+ShapeContact finish(Search& s, const ContactBody& i, const ContactBody& j, const Start& st,
+                    const Trial& first) {
+    ShapeContact c;
+    bool ok = s.newton(first);
     if (!ok && !s.separated) {
         c.fellBack = true;
-        ok = s.gradientDescent(gn > 0.0 ? centreLine : s.best.u);
+        ok = s.gradientDescent(st.warm ? st.centreLine : s.best.u);
     }
     c.iterations = s.evaluations;
     c.modelStep = s.modelSteps > 0;
@@ -277,6 +331,51 @@ ShapeContact shapeContact(const ContactBody& i, const ContactBody& j, const Vec3
     c.unresolved = !ok && !s.separated;
     c.point = 0.5 * (i.x + t.pi + j.x + t.pj);
     return c;
+}
+
+} // namespace
+
+ShapeContact shapeContact(const ContactBody& i, const ContactBody& j, const Vec3& guess,
+                          const ShapeContactSettings& settings) {
+    ShapeContact c;
+    shapeContacts(&i, &j, &guess, 1, &c, settings);
+    return c;
+}
+
+void shapeContacts(const ContactBody* bi, const ContactBody* bj, const Vec3* guess, std::size_t n,
+                   ShapeContact* out, const ShapeContactSettings& settings) {
+    SupportLanes lanes;
+    Start st[kShapeBatch];
+    std::size_t lanePair[kShapeBatch];
+    std::size_t used = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+        st[k] = startOf(bi[k], bj[k], guess[k]);
+        if (st[k].outer < 0.0) {
+            out[k] = apart(st[k]);
+        } else if (laneable(bi[k]) && laneable(bj[k])) {
+            // the first evaluations of all such pairs together
+            for (int a = 0; a < 3; ++a)
+                lanes.u[a][used] = st[k].u[a], lanes.d[a][used] = bj[k].x[a] - bi[k].x[a];
+            setLaneBody(lanes, 0, used, bi[k]);
+            setLaneBody(lanes, 1, used, bj[k]);
+            lanePair[used++] = k;
+        } else {
+            Search s(bi[k], bj[k], settings, nullptr);
+            out[k] = finish(s, bi[k], bj[k], st[k], s.eval(st[k].u));
+        }
+    }
+    if (used == 0) return;
+    evaluateSupportLanes(lanes, used);
+    // each search goes on by itself; the first evaluations are kept before the lanes are
+    // reused for the later ones
+    Trial first[kShapeBatch];
+    for (std::size_t l = 0; l < used; ++l)
+        first[l] = Search::fromLane(lanes, l);
+    for (std::size_t l = 0; l < used; ++l) {
+        const std::size_t k = lanePair[l];
+        Search s(bi[k], bj[k], settings, &lanes);
+        out[k] = finish(s, bi[k], bj[k], st[k], s.take(first[l]));
+    }
 }
 
 } // namespace dem

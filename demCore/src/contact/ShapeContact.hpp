@@ -21,6 +21,8 @@
 #include "core/Types.hpp"
 #include "shapes/Superquadric.hpp"
 
+#include <cstddef>
+
 namespace dem {
 
 /// One body of a pair, in the world frame.
@@ -58,5 +60,15 @@ struct ShapeContact {
 /// step's, for warm starts), or zero to start from the centre line.
 ShapeContact shapeContact(const ContactBody& i, const ContactBody& j, const Vec3& guess,
                           const ShapeContactSettings& settings = {});
+
+/// Most pairs shapeContacts takes at once.
+constexpr std::size_t kShapeBatch = 16;
+
+/// out[k] = shapeContact(i[k], j[k], guess[k], settings) for k < n <= kShapeBatch, the same to
+/// the last bit, with the first evaluations of all pairs made together in vector lanes
+/// (SupportLanes.hpp): in a bed, where most persisting contacts need no more, that is most of
+/// the narrow phase's work.
+void shapeContacts(const ContactBody* i, const ContactBody* j, const Vec3* guess, std::size_t n,
+                   ShapeContact* out, const ShapeContactSettings& settings = {});
 
 } // namespace dem

@@ -20,6 +20,7 @@
 // HertzMindlin.cpp).
 #pragma once
 
+#include "core/BatchIsa.hpp"
 #include "sim/PairSweep.hpp"
 
 #include <omp.h>
@@ -28,37 +29,6 @@
 #include <atomic>
 
 namespace dem {
-
-/// Which compiled form the batched sphere loop takes.
-enum class BatchIsa { automatic, generic, avx2, avx512 };
-
-/// Forces one form of the batched loop (tests: all must agree bit for bit); `automatic` (the
-/// default) takes the widest the CPU has. Set it between steps, not during one.
-inline BatchIsa& batchIsaOverride() {
-    static BatchIsa isa = BatchIsa::automatic;
-    return isa;
-}
-
-/// The widest form of the batched loop this CPU can run.
-inline BatchIsa widestBatchIsa() {
-#if defined(__x86_64__) && defined(__GNUC__)
-    static const BatchIsa widest = [] {
-        if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
-            __builtin_cpu_supports("avx512dq"))
-            return BatchIsa::avx512;
-        return __builtin_cpu_supports("avx2") ? BatchIsa::avx2 : BatchIsa::generic;
-    }();
-    return widest;
-#else
-    return BatchIsa::generic;
-#endif
-}
-
-/// The form the batched loop runs now: the override, or the widest.
-inline BatchIsa batchIsa() {
-    const BatchIsa isa = batchIsaOverride();
-    return isa == BatchIsa::automatic ? widestBatchIsa() : isa;
-}
 
 namespace detail {
 

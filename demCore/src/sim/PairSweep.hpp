@@ -182,43 +182,72 @@ inline ContactBody contactBody(const ParticleStore& p, std::size_t i) {
             p.radius[i]};
 }
 
+/// Pairs with a non-spherical particle waiting for the narrow phase, which takes them a batch at a
+/// time (shapeContacts: their first evaluations run together in vector lanes).
+template <class Law> struct PendingShapes {
+    ContactBody bi[kShapeBatch], bj[kShapeBatch];
+    Vec3 guess[kShapeBatch];
+    std::uint32_t i[kShapeBatch], j[kShapeBatch], k[kShapeBatch];
+    const Law* law[kShapeBatch];
+    std::size_t n = 0;
+};
+
+/// The narrow phase of the pending pairs, then the law with arms from the centres to each
+/// contact point. The loads go through the block's target (i is a row of the block, so its own
+/// go straight to the particle).
+template <class Law, bool Energy> void flushShapes(PairSweep& s, PendingShapes<Law>& pend) {
+    if (pend.n == 0) return;
+    ShapeContact cs[kShapeBatch];
+    shapeContacts(pend.bi, pend.bj, pend.guess, pend.n, cs, s.shapeSettings);
+    const ParticleStore& p = s.p;
+    for (std::size_t b = 0; b < pend.n; ++b) {
+        const ShapeContact& c = cs[b];
+        const std::uint32_t i = pend.i[b], j = pend.j[b], k = pend.k[b];
+        NarrowPhaseHint& hint = s.hint[k];
+        s.counter.countShape(c);
+        hint.direction = -c.normal; // the optimum, or the separating direction: next step's start
+        hint.clearUntil = c.touching ? 0.0 : s.travel - c.overlap; // apart: overlap is minus a gap
+        if (!c.touching) {
+            s.history[k].tangentialSpring.setZero();
+            continue;
+        }
+        const Vec3 ai = c.point - p.x[i], aj = c.point - p.x[j];
+        ContactGeometry g;
+        g.normal = c.normal;
+        g.overlap = c.overlap;
+        g.vRel = p.v[i] + p.omega[i].cross(ai) - p.v[j] - p.omega[j].cross(aj);
+        g.omegaRel = p.omega[i] - p.omega[j];
+        const double rei = p.equivalentRadius(i), rej = p.equivalentRadius(j);
+        g.effRadius = rei * rej / (rei + rej);
+        g.effMass = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
+        const ContactForce f = evaluateLaw(*pend.law[b], g, s.history[k], s.dt);
+        s.target.add(i, f.force, ai.cross(f.force) + f.rollingTorque);
+        s.target.add(j, -f.force, -(aj.cross(f.force) + f.rollingTorque));
+        s.counter.count(g.overlap / (2.0 * std::min(rei, rej)), f);
+        if constexpr (Energy)
+            s.counter.book(f, {i, static_cast<std::int32_t>(j), ai, aj, f.force, f.normalDamping,
+                               f.tangentialDamping, f.friction, f.rollingTorque});
+    }
+    pend.n = 0;
+}
+
 /// One pair (i, j) with a non-spherical particle whose bounding spheres overlap (list slot k):
-/// narrow phase, then the law with arms from the centres to the contact point.
+/// skipped while it is certainly apart, else queued for the narrow phase.
 template <class Law, bool Energy>
 void shapedPair(PairSweep& s, std::uint32_t i, std::uint32_t j, std::uint32_t k, const Law& law,
-                Vec3& Fi, Vec3& Ti) {
-    NarrowPhaseHint& hint = s.hint[k];
+                PendingShapes<Law>& pend) {
+    const NarrowPhaseHint& hint = s.hint[k];
     if (hint.clearUntil > s.travel) { // still certainly apart
         ++s.counter.stats.shapeSkipped;
         return;
     }
-    const ParticleStore& p = s.p;
-    const ShapeContact c =
-        shapeContact(contactBody(p, i), contactBody(p, j), hint.direction, s.shapeSettings);
-    s.counter.countShape(c);
-    hint.direction = -c.normal; // the optimum, or the separating direction: next step's start
-    hint.clearUntil = c.touching ? 0.0 : s.travel - c.overlap; // apart: overlap is minus a gap
-    if (!c.touching) {
-        s.history[k].tangentialSpring.setZero();
-        return;
-    }
-    const Vec3 ai = c.point - p.x[i], aj = c.point - p.x[j];
-    ContactGeometry g;
-    g.normal = c.normal;
-    g.overlap = c.overlap;
-    g.vRel = p.v[i] + p.omega[i].cross(ai) - p.v[j] - p.omega[j].cross(aj);
-    g.omegaRel = p.omega[i] - p.omega[j];
-    const double rei = p.equivalentRadius(i), rej = p.equivalentRadius(j);
-    g.effRadius = rei * rej / (rei + rej);
-    g.effMass = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
-    const ContactForce f = evaluateLaw(law, g, s.history[k], s.dt);
-    Fi += f.force;
-    s.target.add(j, -f.force, -(aj.cross(f.force) + f.rollingTorque));
-    Ti += ai.cross(f.force) + f.rollingTorque;
-    s.counter.count(g.overlap / (2.0 * std::min(rei, rej)), f);
-    if constexpr (Energy)
-        s.counter.book(f, {i, static_cast<std::int32_t>(j), ai, aj, f.force, f.normalDamping,
-                           f.tangentialDamping, f.friction, f.rollingTorque});
+    const std::size_t b = pend.n++;
+    pend.bi[b] = contactBody(s.p, i);
+    pend.bj[b] = contactBody(s.p, j);
+    pend.guess[b] = hint.direction;
+    pend.i[b] = i, pend.j[b] = j, pend.k[b] = k;
+    pend.law[b] = &law;
+    if (pend.n == kShapeBatch) flushShapes<Law, Energy>(s, pend);
 }
 
 /// Rows [begin, end) of the open block (openBlock).
@@ -234,6 +263,7 @@ void sweepRows(PairSweep& s, std::size_t begin, std::size_t end) {
     const std::int32_t* shape = p.shape.data();
     Vec3* F = s.force;
     Vec3* T = s.torque;
+    std::conditional_t<Shapes, PendingShapes<Law>, char> pending{}; // (none in sphere runs)
     for (std::size_t i = begin; i < end; ++i) {
         const Vec3 xi = x[i], vi = v[i], wi = w[i];
         const double ri = rad[i], mi = mass[i];
@@ -264,7 +294,7 @@ void sweepRows(PairSweep& s, std::size_t begin, std::size_t end) {
                 if constexpr (Shapes) {
                     if (shape[i] >= 0 || shape[j] >= 0) {
                         shapedPair<Law, Energy>(s, static_cast<std::uint32_t>(i), j, k,
-                                                static_cast<const Law&>(*lawRow[type[j]]), Fi, Ti);
+                                                static_cast<const Law&>(*lawRow[type[j]]), pending);
                         continue;
                     }
                 }
@@ -304,6 +334,7 @@ void sweepRows(PairSweep& s, std::size_t begin, std::size_t end) {
         F[i] += Fi; // a row of this block: no other block writes there
         T[i] += Ti;
     }
+    if constexpr (Shapes) flushShapes<Law, Energy>(s, pending);
 }
 
 template <class Law, bool Energy, bool Shapes> void sweepPairsImpl(PairSweep& s) {

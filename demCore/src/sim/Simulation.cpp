@@ -3,6 +3,7 @@
 #include "core/Error.hpp"
 #include "core/Rotation.hpp"
 #include "particles/RigidRotation.hpp"
+#include "particles/RotationLanes.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -101,18 +102,42 @@ void Simulation::step() {
     const bool turnSpheres = sphereOrientation;
     chooseThreads();
 
-#pragma omp parallel for schedule(static) num_threads(nThreads_)
-    for (std::size_t i = 0; i < n; ++i) {
-        p.v[i] += h * p.invMass[i] * p.force[i];
-        p.x[i] += dt * p.v[i];
-        if (p.isSphere(i)) {
-            p.omega[i] += h * p.invInertia[i] * p.torque[i];
-            if (turnSpheres) p.q[i] = rotatedBy(p.q[i], p.omega[i], dt);
-        } else { // asymmetric body: omega changes between kicks too (Euler's equations)
-            const Vec3 I = p.principalInertia(i);
-            kickAngularMomentum(p.q[i], p.omega[i], I, p.torque[i], h);
-            freeRotationOmega(p.q[i], p.omega[i], I, dt);
+#pragma omp parallel num_threads(nThreads_)
+    {
+        // asymmetric bodies: omega changes between kicks too (Euler's equations); they are
+        // turned a lane batch at a time (particles/RotationLanes.hpp)
+        RotationLanes lanes;
+        std::size_t body[RotationLanes::kLanes];
+        std::size_t m = 0;
+        auto turnBodies = [&] {
+            kickAndTurnLanes(lanes, m, h, dt);
+            for (std::size_t k = 0; k < m; ++k) {
+                const std::size_t i = body[k];
+                if (lanes.fast[k] != 0.0) { // too fast a turn for the lanes' series
+                    const Vec3 I = p.principalInertia(i);
+                    kickAngularMomentum(p.q[i], p.omega[i], I, p.torque[i], h);
+                    freeRotationOmega(p.q[i], p.omega[i], I, dt);
+                } else {
+                    p.q[i] = lanes.orientation(k);
+                    p.omega[i] = lanes.angularVelocity(k);
+                }
+            }
+            m = 0;
+        };
+#pragma omp for schedule(static) nowait
+        for (std::size_t i = 0; i < n; ++i) {
+            p.v[i] += h * p.invMass[i] * p.force[i];
+            p.x[i] += dt * p.v[i];
+            if (p.isSphere(i)) {
+                p.omega[i] += h * p.invInertia[i] * p.torque[i];
+                if (turnSpheres) p.q[i] = rotatedBy(p.q[i], p.omega[i], dt);
+            } else {
+                lanes.set(m, p.q[i], p.omega[i], p.principalInertia(i), p.torque[i]);
+                body[m++] = i;
+                if (m == RotationLanes::kLanes) turnBodies();
+            }
         }
+        if (m > 0) turnBodies();
     }
 
     if (!nlist_.contactHints().empty()) advanceHintTravel();
@@ -132,14 +157,30 @@ void Simulation::step() {
     // the closing half kick; a particle created in this step starts at t(n+1) with its own
     // velocity, so it has no half step to close
     const std::size_t nNow = p.nOwned();
-#pragma omp parallel for schedule(static) num_threads(nThreads_)
-    for (std::size_t i = 0; i < nNow; ++i) {
-        if (changed && p.id[i] >= firstNew) continue;
-        p.v[i] += h * p.invMass[i] * p.force[i];
-        if (p.isSphere(i))
-            p.omega[i] += h * p.invInertia[i] * p.torque[i];
-        else
-            kickAngularMomentum(p.q[i], p.omega[i], p.principalInertia(i), p.torque[i], h);
+#pragma omp parallel num_threads(nThreads_)
+    {
+        RotationLanes lanes;
+        std::size_t body[RotationLanes::kLanes];
+        std::size_t m = 0;
+        auto kickBodies = [&] {
+            kickLanes(lanes, m, h);
+            for (std::size_t k = 0; k < m; ++k)
+                p.omega[body[k]] = lanes.angularVelocity(k);
+            m = 0;
+        };
+#pragma omp for schedule(static) nowait
+        for (std::size_t i = 0; i < nNow; ++i) {
+            if (changed && p.id[i] >= firstNew) continue;
+            p.v[i] += h * p.invMass[i] * p.force[i];
+            if (p.isSphere(i)) {
+                p.omega[i] += h * p.invInertia[i] * p.torque[i];
+            } else {
+                lanes.set(m, p.q[i], p.omega[i], p.principalInertia(i), p.torque[i]);
+                body[m++] = i;
+                if (m == RotationLanes::kLanes) kickBodies();
+            }
+        }
+        if (m > 0) kickBodies();
     }
 
     if (trackEnergy) bookEnergy();

@@ -1,0 +1,222 @@
+#include "contact/SupportLanes.hpp"
+
+#include "core/VectorMath.hpp"
+#include "shapes/SupportFunction.hpp"
+
+#include "core/BatchIsa.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dem {
+
+bool laneable(const ContactBody& b) {
+    return !b.shape || b.shape->n1 == b.shape->n2;
+}
+
+void setLaneBody(SupportLanes& lanes, int side, std::size_t k, const ContactBody& b) {
+    SupportLanes::Body& L = lanes.body[side];
+    if (b.shape) {
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c)
+                L.R[3 * r + c][k] = b.rotation(r, c);
+        for (int a = 0; a < 3; ++a)
+            L.ax[a][k] = b.shape->halfAxes[a];
+        L.q[k] = b.shape->n1 / (b.shape->n1 - 1.0);
+        L.invQ[k] = (b.shape->n1 - 1.0) / b.shape->n1;
+        L.sphere[k] = 0.0;
+    } else {
+        // a sphere's lane still runs the superquadric arithmetic (then thrown away): give it a
+        // harmless one, the sphere itself with q = 2
+        for (int r = 0; r < 9; ++r)
+            L.R[r][k] = r % 4 == 0 ? 1.0 : 0.0;
+        for (int a = 0; a < 3; ++a)
+            L.ax[a][k] = b.radius;
+        L.q[k] = 2.0;
+        L.invQ[k] = 0.5;
+        L.sphere[k] = b.radius;
+    }
+}
+
+namespace {
+
+constexpr std::size_t W = SupportLanes::kLanes;
+
+/// The tangent basis t1, t2 at each lane's u (ShapeContact.cpp's tangentBasis).
+DEM_ALWAYS_INLINE void tangentLanes(SupportLanes& L, std::size_t n) {
+    for (std::size_t k = 0; k < n; ++k) {
+        const double ux = L.u[0][k], uy = L.u[1][k], uz = L.u[2][k];
+        // a = x unless u is near it, else y: then |a - (a.u) u| >= 0.6
+        const bool nearX = std::abs(ux) >= 0.6;
+        const double ax = nearX ? 0.0 : 1.0, ay = nearX ? 1.0 : 0.0;
+        const double dot = ax * ux + ay * uy;
+        const double vx = ax - dot * ux, vy = ay - dot * uy, vz = -dot * uz;
+        const double inv = 1.0 / std::sqrt(vx * vx + vy * vy + vz * vz);
+        const double t1x = vx * inv, t1y = vy * inv, t1z = vz * inv;
+        L.t[0][0][k] = t1x, L.t[0][1][k] = t1y, L.t[0][2][k] = t1z;
+        L.t[1][0][k] = uy * t1z - uz * t1y;
+        L.t[1][1][k] = uz * t1x - ux * t1z;
+        L.t[1][2][k] = ux * t1y - uy * t1x;
+    }
+}
+
+/// One body of every lane, along s u (s = 1 for i, -1 for j): its support value into `value`,
+/// its support point into L.p[side], its curvature on the tangents into c11, c12, c22
+/// (SupportFunction.cpp's oneExponentSupportForm, then ShapeContact.cpp's addSupport).
+template <int side>
+DEM_ALWAYS_INLINE void bodyLanes(SupportLanes& L, std::size_t n, double* value, double* c11,
+                                 double* c12, double* c22) {
+    const SupportLanes::Body& b = L.body[side];
+    constexpr double s = side == 0 ? 1.0 : -1.0;
+    constexpr double cap = kFlatCurvatureRatio;
+#pragma omp simd
+    for (std::size_t k = 0; k < n; ++k) {
+        const double dir[3] = {s * L.u[0][k], s * L.u[1][k], s * L.u[2][k]};
+        const double t1[3] = {L.t[0][0][k], L.t[0][1][k], L.t[0][2][k]};
+        const double t2[3] = {L.t[1][0][k], L.t[1][1][k], L.t[1][2][k]};
+        double R[9];
+        for (int r = 0; r < 9; ++r)
+            R[r] = b.R[r][k];
+        // into the body frame: R^T v, row a of R^T being column a of R
+        double db[3], a1[3], a2[3];
+        for (int a = 0; a < 3; ++a) {
+            db[a] = R[a] * dir[0] + R[3 + a] * dir[1] + R[6 + a] * dir[2];
+            a1[a] = R[a] * t1[0] + R[3 + a] * t1[1] + R[6 + a] * t1[2];
+            a2[a] = R[a] * t2[0] + R[3 + a] * t2[1] + R[6 + a] * t2[2];
+        }
+        const double A[3] = {b.ax[0][k], b.ax[1][k], b.ax[2][k]};
+        const double q = b.q[k];
+        double z[3], w[3];
+        for (int a = 0; a < 3; ++a)
+            z[a] = A[a] * db[a], w[a] = std::abs(z[a]);
+        // h = || w ||_q = top (1 + r1^q + r2^q)^(1/q), r = the two others over the largest
+        // (top): two powers and one for the sum. Sorted without branches: lo <= mid <= top
+        const double top = std::max(w[0], std::max(w[1], w[2]));
+        const double lo = std::min(w[0], std::min(w[1], w[2]));
+        const double mid = (w[0] + w[1] + w[2] - top) - lo;
+        const bool any = top > 0.0;
+        const double invTop = 1.0 / (any ? top : 1.0);
+        // a ratio below 1e-150 counts as zero (its power would be below the smallest normal
+        // number); at or below it the power is not taken (no log of zero)
+        const double rMid = mid * invTop, rLo = lo * invTop;
+        const double pMid = rMid > 1e-150 ? exp2Lanes(q * log2Lanes(rMid)) : 0.0;
+        const double pLo = rLo > 1e-150 ? exp2Lanes(q * log2Lanes(rLo)) : 0.0;
+        const double sum = 1.0 + pMid + pLo;
+        const double invSum = 1.0 / sum;
+        const double hq = top * exp2Lanes(log2Lanes(sum) * b.invQ[k]);
+        // each component's power back in its place: (w/top)^q = 1 for the largest (the first
+        // of equal ones takes it; ties give equal powers anyway)
+        double P[3], invW[3];
+        for (int a = 0; a < 3; ++a) {
+            P[a] = w[a] == top ? 1.0 : w[a] == lo ? pLo : pMid;
+            invW[a] = 1.0 / (w[a] > 0.0 ? w[a] : 1.0);
+        }
+        const double kq = hq * invSum;
+        // q = 2 (ellipsoids and spheres) needs no powers
+        const bool q2 = q == 2.0;
+        const double h2 = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+        const double invH2 = 1.0 / (h2 > 0.0 ? h2 : 1.0);
+        const double h = q2 ? h2 : any ? hq : 0.0;
+        double g[3], t[3];
+        for (int a = 0; a < 3; ++a) {
+            const double gq = P[a] > 0.0 ? P[a] * kq * invW[a] : 0.0; // (w/h)^(q-1)
+            const double tq = P[a] > 0.0 ? std::min(gq * hq * invW[a], cap) : cap;
+            g[a] = q2 ? w[a] * invH2 : any ? gq : 0.0;
+            t[a] = q2 ? 1.0 : any ? tq : cap;
+        }
+        const double kh = h > 0.0 ? (q - 1.0) / (h > 0.0 ? h : 1.0) : 0.0;
+        // the support point back in the world, and the curvature k (diag(D) - p p^T) on the
+        // tangents (p.a taken on the world point along t)
+        double pb[3], D[3];
+        for (int a = 0; a < 3; ++a) {
+            pb[a] = (z[a] < 0.0 ? -A[a] : A[a]) * g[a];
+            D[a] = A[a] * A[a] * t[a];
+        }
+        double p[3];
+        for (int r = 0; r < 3; ++r)
+            p[r] = R[3 * r] * pb[0] + R[3 * r + 1] * pb[1] + R[3 * r + 2] * pb[2];
+        const double p1 = p[0] * t1[0] + p[1] * t1[1] + p[2] * t1[2];
+        const double p2 = p[0] * t2[0] + p[1] * t2[1] + p[2] * t2[2];
+        const double D11 = D[0] * a1[0] * a1[0] + D[1] * a1[1] * a1[1] + D[2] * a1[2] * a1[2];
+        const double D12 = D[0] * a1[0] * a2[0] + D[1] * a1[1] * a2[1] + D[2] * a1[2] * a2[2];
+        const double D22 = D[0] * a2[0] * a2[0] + D[1] * a2[1] * a2[1] + D[2] * a2[2] * a2[2];
+        // a sphere: h = r, p = r dir, r (I - dir dir^T) on the unit tangents
+        const double r = b.sphere[k];
+        const bool sphere = r > 0.0;
+        value[k] = sphere ? r : h;
+        for (int a = 0; a < 3; ++a)
+            L.p[side][a][k] = sphere ? r * dir[a] : p[a];
+        c11[k] = sphere ? r : kh * (D11 - p1 * p1);
+        c12[k] = sphere ? 0.0 : kh * (D12 - p1 * p2);
+        c22[k] = sphere ? r : kh * (D22 - p2 * p2);
+    }
+}
+
+DEM_ALWAYS_INLINE void evaluateBody(SupportLanes& L, std::size_t n) {
+    tangentLanes(L, n);
+    double hi[W], hj[W], c11[W], c12[W], c22[W];
+    bodyLanes<0>(L, n, hi, L.hi[0], L.hi[1], L.hi[2]);
+    bodyLanes<1>(L, n, hj, c11, c12, c22);
+    for (std::size_t k = 0; k < n; ++k) {
+        L.h[0][k] = L.hi[0][k] + c11[k];
+        L.h[1][k] = L.hi[1][k] + c12[k];
+        L.h[2][k] = L.hi[2][k] + c22[k];
+        const double du = L.d[0][k] * L.u[0][k] + L.d[1][k] * L.u[1][k] + L.d[2][k] * L.u[2][k];
+        L.g[k] = hi[k] + hj[k] - du;
+    }
+}
+
+void evaluateGeneric(SupportLanes& L, std::size_t n) {
+    evaluateBody(L, n);
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target("avx2"))) void evaluateAvx2(SupportLanes& L, std::size_t n) {
+    evaluateBody(L, n);
+}
+
+__attribute__((target("avx512f,avx512vl,avx512dq"))) void evaluateAvx512(SupportLanes& L,
+                                                                         std::size_t n) {
+    evaluateBody(L, n);
+}
+
+#endif
+
+/// Copies lane 0's inputs into lane k.
+void copyInputs(SupportLanes& L, std::size_t k) {
+    for (int a = 0; a < 3; ++a)
+        L.u[a][k] = L.u[a][0], L.d[a][k] = L.d[a][0];
+    for (SupportLanes::Body& b : L.body) {
+        for (int r = 0; r < 9; ++r)
+            b.R[r][k] = b.R[r][0];
+        for (int a = 0; a < 3; ++a)
+            b.ax[a][k] = b.ax[a][0];
+        b.q[k] = b.q[0];
+        b.invQ[k] = b.invQ[0];
+        b.sphere[k] = b.sphere[0];
+    }
+}
+
+} // namespace
+
+void evaluateSupportLanes(SupportLanes& L, std::size_t n) {
+    // whole vectors only: a short batch is padded with copies of its first lane, so that even
+    // one evaluation runs vector code, not the slow scalar remainder. Up to 4 lanes take AVX2
+    // (AVX-512's loop leaves such a remainder to scalar code), more take 8-lane vectors.
+    const std::size_t m = n <= 4 ? 4 : std::min(W, (n + 7) & ~std::size_t(7));
+    for (std::size_t k = n; k < m; ++k)
+        copyInputs(L, k);
+#if defined(__x86_64__) && defined(__GNUC__)
+    switch (batchIsa()) {
+    case BatchIsa::avx512:
+        return m == 4 ? evaluateAvx2(L, m) : evaluateAvx512(L, m);
+    case BatchIsa::avx2:
+        return evaluateAvx2(L, m);
+    default:
+        break;
+    }
+#endif
+    evaluateGeneric(L, m);
+}
+
+} // namespace dem

@@ -1,0 +1,64 @@
+// One evaluation of the narrow phase's objective for many pairs at once, in vector lanes.
+//
+// The narrow phase (ShapeContact.hpp) evaluates, for a unit direction u from body i into body j,
+//
+//   g(u) = h_i(u) + h_j(-u) - (x_j - x_i).u
+//
+// with both support points and the curvature of both bodies on the tangent plane of u. For a
+// superquadric the support function needs three powers per body (SupportFunction.hpp), and these
+// are most of a contact's cost. Here the pairs are laid out as structure-of-arrays and evaluated
+// lane by lane in loops the compiler vectorises, with the branch-free powers of
+// core/VectorMath.hpp: in a bed, where almost every persisting contact is settled by this first
+// evaluation, that is most of the narrow phase.
+//
+// A lane holds a sphere or a one-exponent superquadric (n1 = n2) per body; the two-exponent
+// form keeps the scalar support function (laneable()). Every evaluation of the narrow phase of
+// such pairs goes through here, the first ones many at a time and later ones of the Newton
+// iteration one at a time, so a contact does not depend on which others shared its batch.
+//
+// Compiled for any x86-64, AVX2 and AVX-512 (the widest the CPU has is taken); as in
+// sim/BatchedSphereSweep.hpp the three give the same bits. The lanes compute both sides of
+// every choice and select; no lane divides by zero or overflows, whatever its inputs, so that
+// OpenFOAM's floating-point traps (demFoam) never fire on a lane that is thrown away.
+#pragma once
+
+#include "contact/ShapeContact.hpp"
+
+#include <cstddef>
+
+namespace dem {
+
+/// Inputs and results of up to kLanes evaluations, one per lane.
+struct alignas(64) SupportLanes {
+    static constexpr std::size_t kLanes = kShapeBatch;
+    /// one body of each lane: a sphere (radius > 0 and no axes) or a one-exponent superquadric
+    struct Body {
+        double R[9][kLanes];   ///< body-to-world rotation, row-major
+        double ax[3][kLanes];  ///< half-axes a, b, c
+        double q[kLanes];      ///< the dual exponent n / (n - 1)
+        double invQ[kLanes];   ///< 1 / q
+        double sphere[kLanes]; ///< radius of a sphere, 0 for a superquadric
+    };
+    // inputs
+    double u[3][kLanes]; ///< unit direction from i into j
+    double d[3][kLanes]; ///< x_j - x_i
+    Body body[2];        ///< i (evaluated along u) and j (along -u)
+    // results, as ShapeContact.cpp's Trial holds them
+    double g[kLanes];
+    double p[2][3][kLanes]; ///< support points of i and j, relative to their centres (world)
+    double t[2][3][kLanes]; ///< tangent basis t1, t2 at u
+    double h[3][kLanes];    ///< t_a . (H_i(u) + H_j(-u)) t_b: 11, 12, 22
+    double hi[3][kLanes];   ///< body i's part of them
+};
+
+/// Whether body b can take a lane (a sphere or a one-exponent superquadric).
+bool laneable(const ContactBody& b);
+
+/// Puts body b (side 0: i, 1: j) into lane k.
+void setLaneBody(SupportLanes& lanes, int side, std::size_t k, const ContactBody& b);
+
+/// Evaluates lanes [0, n), 0 < n <= kLanes. Lanes from n up to the next multiple of 4 are
+/// overwritten with copies of lane 0 and evaluated too (whole vectors only).
+void evaluateSupportLanes(SupportLanes& lanes, std::size_t n);
+
+} // namespace dem
