@@ -85,6 +85,7 @@ class Search {
             SupportLanes& L = *lanes_;
             for (int a = 0; a < 3; ++a)
                 L.u[a][0] = u[a], L.d[a][0] = d_[a];
+            L.size[0] = size_;
             setLaneBody(L, 0, 0, bi_);
             setLaneBody(L, 1, 0, bj_);
             evaluateSupportLanes(L, 1);
@@ -356,6 +357,7 @@ void shapeContacts(const ContactBody* bi, const ContactBody* bj, const Vec3* gue
             // the first evaluations of all such pairs together
             for (int a = 0; a < 3; ++a)
                 lanes.u[a][used] = st[k].u[a], lanes.d[a][used] = bj[k].x[a] - bi[k].x[a];
+            lanes.size[used] = bi[k].radius + bj[k].radius;
             setLaneBody(lanes, 0, used, bi[k]);
             setLaneBody(lanes, 1, used, bj[k]);
             lanePair[used++] = k;
@@ -365,16 +367,39 @@ void shapeContacts(const ContactBody* bi, const ContactBody* bj, const Vec3* gue
         }
     }
     if (used == 0) return;
+    lanes.tolerance = settings.tolerance;
+    lanes.modelTolerance = settings.modelTolerance;
     evaluateSupportLanes(lanes, used);
-    // each search goes on by itself; the first evaluations are kept before the lanes are
-    // reused for the later ones
+    // Most pairs end at their first evaluation (apart, converged, or a step on the quadratic
+    // model, all decided in the lanes); the others go on by themselves, from their first
+    // evaluations, kept before the lanes are reused for the later ones.
     Trial first[kShapeBatch];
-    for (std::size_t l = 0; l < used; ++l)
-        first[l] = Search::fromLane(lanes, l);
+    std::size_t goOn[kShapeBatch], nGoOn = 0;
     for (std::size_t l = 0; l < used; ++l) {
         const std::size_t k = lanePair[l];
+        const double outcome = lanes.outcome[l];
+        if (outcome == SupportLanes::kGoOn) {
+            first[nGoOn] = Search::fromLane(lanes, l);
+            goOn[nGoOn++] = l;
+            continue;
+        }
+        ShapeContact& c = out[k];
+        c.iterations = 1;
+        c.fellBack = c.unresolved = false;
+        const bool model = outcome == SupportLanes::kModelStep;
+        c.modelStep = model;
+        const double(&u)[3][SupportLanes::kLanes] = model ? lanes.uEnd : lanes.u;
+        const double(&p)[2][3][SupportLanes::kLanes] = model ? lanes.pEnd : lanes.p;
+        c.overlap = model ? lanes.gEnd[l] : lanes.g[l];
+        c.normal = -Vec3(u[0][l], u[1][l], u[2][l]);
+        c.touching = c.overlap > 0.0;
+        c.point = 0.5 * (bi[k].x + Vec3(p[0][0][l], p[0][1][l], p[0][2][l]) + bj[k].x +
+                         Vec3(p[1][0][l], p[1][1][l], p[1][2][l]));
+    }
+    for (std::size_t m = 0; m < nGoOn; ++m) {
+        const std::size_t l = goOn[m], k = lanePair[l];
         Search s(bi[k], bj[k], settings, &lanes);
-        out[k] = finish(s, bi[k], bj[k], st[k], s.take(first[l]));
+        out[k] = finish(s, bi[k], bj[k], st[k], s.take(first[m]));
     }
 }
 

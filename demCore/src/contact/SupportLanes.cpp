@@ -44,6 +44,8 @@ constexpr std::size_t W = SupportLanes::kLanes;
 
 /// The tangent basis t1, t2 at each lane's u (ShapeContact.cpp's tangentBasis).
 DEM_ALWAYS_INLINE void tangentLanes(SupportLanes& L, std::size_t n) {
+    // lanes are independent (no alias check)
+#pragma GCC ivdep
     for (std::size_t k = 0; k < n; ++k) {
         const double ux = L.u[0][k], uy = L.u[1][k], uz = L.u[2][k];
         // a = x unless u is near it, else y: then |a - (a.u) u| >= 0.6
@@ -69,7 +71,8 @@ DEM_ALWAYS_INLINE void bodyLanes(SupportLanes& L, std::size_t n, double* value, 
     const SupportLanes::Body& b = L.body[side];
     constexpr double s = side == 0 ? 1.0 : -1.0;
     constexpr double cap = kFlatCurvatureRatio;
-#pragma omp simd
+    // lanes are independent (no alias check)
+#pragma GCC ivdep
     for (std::size_t k = 0; k < n; ++k) {
         const double dir[3] = {s * L.u[0][k], s * L.u[1][k], s * L.u[2][k]};
         const double t1[3] = {L.t[0][0][k], L.t[0][1][k], L.t[0][2][k]};
@@ -152,11 +155,71 @@ DEM_ALWAYS_INLINE void bodyLanes(SupportLanes& L, std::size_t n, double* value, 
     }
 }
 
+/// The first pass of Search::newton on each lane's evaluation (the same tests in the same
+/// order): apart, converged, or a step on the quadratic model; else the scalar search goes on.
+DEM_ALWAYS_INLINE void firstStepLanes(SupportLanes& L, std::size_t n) {
+    constexpr double kModelSlide = 1e-3; // ShapeContact.cpp's: of the size
+    const double tolerance = L.tolerance, modelTolerance = L.modelTolerance;
+    // lanes are independent (no alias check)
+#pragma GCC ivdep
+    for (std::size_t k = 0; k < n; ++k) {
+        const double g = L.g[k], size = L.size[k];
+        const double tol = tolerance * size;
+        double t1[3], t2[3], r[3];
+        for (int a = 0; a < 3; ++a) {
+            t1[a] = L.t[0][a][k], t2[a] = L.t[1][a][k];
+            r[a] = L.p[0][a][k] - L.p[1][a][k] - L.d[a][k]; // gradient of g in R^3
+        }
+        const double g1 = t1[0] * r[0] + t1[1] * r[1] + t1[2] * r[2];
+        const double g2 = t2[0] * r[0] + t2[1] * r[1] + t2[2] * r[2];
+        const bool apart = g < 0.0;
+        const bool flat = g1 * g1 + g2 * g2 <= tol * tol;
+        const double a = L.h[0][k] - g, b = L.h[1][k], c = L.h[2][k] - g;
+        const double det = a * c - b * b;
+        const bool definite = (a > 0.0) & (c > 0.0) & (det > 0.0); // (& not &&: no branches)
+        const double invDet = 1.0 / (definite ? det : 1.0);
+        const double x1 = -(c * g1 - b * g2) * invDet, x2 = -(a * g2 - b * g1) * invDet;
+        const double decrement = -(g1 * x1 + g2 * x2);
+        const bool converged = definite & (decrement <= tol);
+        // the step on the quadratic model (Search::modelStep)
+        const double i11 = L.hi[0][k], i12 = L.hi[1][k], i22 = L.hi[2][k];
+        const double j11 = L.h[0][k] - i11, j12 = L.h[1][k] - i12, j22 = L.h[2][k] - i22;
+        const double sI1 = i11 * x1 + i12 * x2, sI2 = i12 * x1 + i22 * x2;
+        const double sJ1 = j11 * x1 + j12 * x2, sJ2 = j12 * x1 + j22 * x2;
+        double slideI[3], slideJ[3], uNew[3];
+        for (int e = 0; e < 3; ++e) {
+            slideI[e] = sI1 * t1[e] + sI2 * t2[e];
+            slideJ[e] = sJ1 * t1[e] + sJ2 * t2[e];
+            uNew[e] = L.u[e][k] + x1 * t1[e] + x2 * t2[e];
+        }
+        const double slide2 = slideI[0] * slideI[0] + slideI[1] * slideI[1] +
+                              slideI[2] * slideI[2] + slideJ[0] * slideJ[0] +
+                              slideJ[1] * slideJ[1] + slideJ[2] * slideJ[2];
+        const double gNew = g - 0.5 * decrement;
+        const bool model = definite & (decrement <= modelTolerance * size) & (gNew > 0.0) &
+                           (slide2 <= kModelSlide * size * kModelSlide * size);
+        const bool settled = apart | flat | converged;
+        L.outcome[k] = settled ? SupportLanes::kSettled
+                       : model ? SupportLanes::kModelStep
+                               : SupportLanes::kGoOn;
+        const double invU =
+            1.0 / std::sqrt(uNew[0] * uNew[0] + uNew[1] * uNew[1] + uNew[2] * uNew[2]);
+        for (int e = 0; e < 3; ++e) {
+            L.uEnd[e][k] = uNew[e] * invU;
+            L.pEnd[0][e][k] = L.p[0][e][k] + slideI[e];
+            L.pEnd[1][e][k] = L.p[1][e][k] - slideJ[e];
+        }
+        L.gEnd[k] = gNew;
+    }
+}
+
 DEM_ALWAYS_INLINE void evaluateBody(SupportLanes& L, std::size_t n) {
     tangentLanes(L, n);
     double hi[W], hj[W], c11[W], c12[W], c22[W];
     bodyLanes<0>(L, n, hi, L.hi[0], L.hi[1], L.hi[2]);
     bodyLanes<1>(L, n, hj, c11, c12, c22);
+    // lanes are independent (no alias check)
+#pragma GCC ivdep
     for (std::size_t k = 0; k < n; ++k) {
         L.h[0][k] = L.hi[0][k] + c11[k];
         L.h[1][k] = L.hi[1][k] + c12[k];
@@ -164,6 +227,7 @@ DEM_ALWAYS_INLINE void evaluateBody(SupportLanes& L, std::size_t n) {
         const double du = L.d[0][k] * L.u[0][k] + L.d[1][k] * L.u[1][k] + L.d[2][k] * L.u[2][k];
         L.g[k] = hi[k] + hj[k] - du;
     }
+    firstStepLanes(L, n);
 }
 
 void evaluateGeneric(SupportLanes& L, std::size_t n) {
@@ -186,6 +250,7 @@ __attribute__((target("avx512f,avx512vl,avx512dq"))) void evaluateAvx512(Support
 void copyInputs(SupportLanes& L, std::size_t k) {
     for (int a = 0; a < 3; ++a)
         L.u[a][k] = L.u[a][0], L.d[a][k] = L.d[a][0];
+    L.size[k] = L.size[0];
     for (SupportLanes::Body& b : L.body) {
         for (int r = 0; r < 9; ++r)
             b.R[r][k] = b.R[r][0];

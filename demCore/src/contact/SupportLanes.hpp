@@ -42,13 +42,23 @@ struct alignas(64) SupportLanes {
     // inputs
     double u[3][kLanes]; ///< unit direction from i into j
     double d[3][kLanes]; ///< x_j - x_i
-    Body body[2];        ///< i (evaluated along u) and j (along -u)
+    double size[kLanes]; ///< the sum of the bounding radii (the scale of the tolerances)
+    // the narrow phase's tolerances (ShapeContactSettings), fractions of the size
+    double tolerance = 1e-12, modelTolerance = 1e-10;
+    Body body[2]; ///< i (evaluated along u) and j (along -u)
     // results, as ShapeContact.cpp's Trial holds them
     double g[kLanes];
     double p[2][3][kLanes]; ///< support points of i and j, relative to their centres (world)
     double t[2][3][kLanes]; ///< tangent basis t1, t2 at u
     double h[3][kLanes];    ///< t_a . (H_i(u) + H_j(-u)) t_b: 11, 12, 22
     double hi[3][kLanes];   ///< body i's part of them
+    // the first step of the narrow phase's Newton iteration, taken from this evaluation
+    // (ShapeContact.cpp's Search::newton, its first pass): kGoOn, or how the search ends here
+    static constexpr double kGoOn = 0, kSettled = 1, kModelStep = 2;
+    double outcome[kLanes];    ///< kSettled: apart (g < 0) or converged at u; kModelStep: below
+    double uEnd[3][kLanes];    ///< kModelStep: the direction after the step on the quadratic model
+    double gEnd[kLanes];       ///< and g there
+    double pEnd[2][3][kLanes]; ///< and the support points slid along
 };
 
 /// Whether body b can take a lane (a sphere or a one-exponent superquadric).

@@ -50,6 +50,8 @@ DEM_ALWAYS_INLINE void kick(const double R[9], double w[3], const double invI[3]
 }
 
 DEM_ALWAYS_INLINE void kickAndTurnBody(RotationLanes& L, std::size_t n, double h, double dt) {
+    // lanes are independent (no alias check)
+#pragma GCC ivdep
     for (std::size_t k = 0; k < n; ++k) {
         double q[4] = {L.q[0][k], L.q[1][k], L.q[2][k], L.q[3][k]};
         double w[3] = {L.omega[0][k], L.omega[1][k], L.omega[2][k]};
@@ -85,6 +87,8 @@ DEM_ALWAYS_INLINE void kickAndTurnBody(RotationLanes& L, std::size_t n, double h
 }
 
 DEM_ALWAYS_INLINE void kickBody(RotationLanes& L, std::size_t n, double h) {
+    // lanes are independent (no alias check)
+#pragma GCC ivdep
     for (std::size_t k = 0; k < n; ++k) {
         const double q[4] = {L.q[0][k], L.q[1][k], L.q[2][k], L.q[3][k]};
         double w[3] = {L.omega[0][k], L.omega[1][k], L.omega[2][k]};
