@@ -288,22 +288,27 @@ namespace {
 
 /// Where a pair's search starts, and what the bounds of the supports say there.
 struct Start {
-    Vec3 centreLine, u;
-    bool warm;    ///< started from a guess
+    Vec3 u;
+    bool warm;    ///< started from a guess (else from the centre line)
     double outer; ///< g at u on bounds of the supports: < 0 means certainly apart
 };
 
-Start startOf(const ContactBody& i, const ContactBody& j, const Vec3& guess) {
-    Start st;
+Vec3 centreLineOf(const ContactBody& i, const ContactBody& j) {
     const Vec3 d = j.x - i.x;
     const double dist = d.norm();
-    st.centreLine = dist > 0.0 ? Vec3(d / dist) : Vec3::UnitZ();
+    return dist > 0.0 ? Vec3(d / dist) : Vec3::UnitZ();
+}
+
+/// Where the search starts; with `bound`, also the test on bounds of the supports (the lanes
+/// make it themselves).
+Start startOf(const ContactBody& i, const ContactBody& j, const Vec3& guess, bool bound) {
+    Start st;
     const double gn = guess.norm();
     st.warm = gn > 0.0;
-    st.u = st.warm ? Vec3(guess / gn) : st.centreLine;
+    st.u = st.warm ? Vec3(guess / gn) : centreLineOf(i, j);
     // A warm start that separated the bodies last step usually still does: test it on bounds
     // of the supports first, which needs no powers (most pairs of a dense bed are apart).
-    st.outer = outerSupport(i, st.u) + outerSupport(j, -st.u) - d.dot(st.u);
+    st.outer = bound ? outerSupport(i, st.u) + outerSupport(j, -st.u) - (j.x - i.x).dot(st.u) : 0.0;
     return st;
 }
 
@@ -321,7 +326,7 @@ ShapeContact finish(Search& s, const ContactBody& i, const ContactBody& j, const
     bool ok = s.newton(first);
     if (!ok && !s.separated) {
         c.fellBack = true;
-        ok = s.gradientDescent(st.warm ? st.centreLine : s.best.u);
+        ok = s.gradientDescent(st.warm ? centreLineOf(i, j) : s.best.u);
     }
     c.iterations = s.evaluations;
     c.modelStep = s.modelSteps > 0;
@@ -350,17 +355,18 @@ void shapeContacts(const ContactBody* bi, const ContactBody* bj, const Vec3* gue
     std::size_t lanePair[kShapeBatch];
     std::size_t used = 0;
     for (std::size_t k = 0; k < n; ++k) {
-        st[k] = startOf(bi[k], bj[k], guess[k]);
-        if (st[k].outer < 0.0) {
-            out[k] = apart(st[k]);
-        } else if (laneable(bi[k]) && laneable(bj[k])) {
-            // the first evaluations of all such pairs together
+        const bool lane = laneable(bi[k]) && laneable(bj[k]);
+        st[k] = startOf(bi[k], bj[k], guess[k], !lane);
+        if (lane) {
+            // the first evaluations of all such pairs together (with the test on bounds)
             for (int a = 0; a < 3; ++a)
                 lanes.u[a][used] = st[k].u[a], lanes.d[a][used] = bj[k].x[a] - bi[k].x[a];
             lanes.size[used] = bi[k].radius + bj[k].radius;
             setLaneBody(lanes, 0, used, bi[k]);
             setLaneBody(lanes, 1, used, bj[k]);
             lanePair[used++] = k;
+        } else if (st[k].outer < 0.0) {
+            out[k] = apart(st[k]);
         } else {
             Search s(bi[k], bj[k], settings, nullptr);
             out[k] = finish(s, bi[k], bj[k], st[k], s.eval(st[k].u));
@@ -378,6 +384,11 @@ void shapeContacts(const ContactBody* bi, const ContactBody* bj, const Vec3* gue
     for (std::size_t l = 0; l < used; ++l) {
         const std::size_t k = lanePair[l];
         const double outcome = lanes.outcome[l];
+        if (outcome == SupportLanes::kBoundApart) {
+            st[k].outer = lanes.outer[l];
+            out[k] = apart(st[k]);
+            continue;
+        }
         if (outcome == SupportLanes::kGoOn) {
             first[nGoOn] = Search::fromLane(lanes, l);
             goOn[nGoOn++] = l;

@@ -25,6 +25,7 @@ void setLaneBody(SupportLanes& lanes, int side, std::size_t k, const ContactBody
         L.q[k] = b.shape->n1 / (b.shape->n1 - 1.0);
         L.invQ[k] = (b.shape->n1 - 1.0) / b.shape->n1;
         L.sphere[k] = 0.0;
+        L.bound[k] = b.radius;
     } else {
         // a sphere's lane still runs the superquadric arithmetic (then thrown away): give it a
         // harmless one, the sphere itself with q = 2
@@ -35,6 +36,7 @@ void setLaneBody(SupportLanes& lanes, int side, std::size_t k, const ContactBody
         L.q[k] = 2.0;
         L.invQ[k] = 0.5;
         L.sphere[k] = b.radius;
+        L.bound[k] = b.radius;
     }
 }
 
@@ -67,7 +69,7 @@ DEM_ALWAYS_INLINE void tangentLanes(SupportLanes& L, std::size_t n) {
 /// (SupportFunction.cpp's oneExponentSupportForm, then ShapeContact.cpp's addSupport).
 template <int side>
 DEM_ALWAYS_INLINE void bodyLanes(SupportLanes& L, std::size_t n, double* value, double* c11,
-                                 double* c12, double* c22) {
+                                 double* c12, double* c22, double* outer) {
     const SupportLanes::Body& b = L.body[side];
     constexpr double s = side == 0 ? 1.0 : -1.0;
     constexpr double cap = kFlatCurvatureRatio;
@@ -147,6 +149,9 @@ DEM_ALWAYS_INLINE void bodyLanes(SupportLanes& L, std::size_t n, double* value, 
         const double r = b.sphere[k];
         const bool sphere = r > 0.0;
         value[k] = sphere ? r : h;
+        // a bound of h with no powers: the bounding box's or sphere's support, the smaller
+        const double box = w[0] + w[1] + w[2];
+        outer[k] = sphere ? r : std::min(box, b.bound[k]);
         for (int a = 0; a < 3; ++a)
             L.p[side][a][k] = sphere ? r * dir[a] : p[a];
         c11[k] = sphere ? r : kh * (D11 - p1 * p1);
@@ -199,9 +204,10 @@ DEM_ALWAYS_INLINE void firstStepLanes(SupportLanes& L, std::size_t n) {
         const bool model = definite & (decrement <= modelTolerance * size) & (gNew > 0.0) &
                            (slide2 <= kModelSlide * size * kModelSlide * size);
         const bool settled = apart | flat | converged;
-        L.outcome[k] = settled ? SupportLanes::kSettled
-                       : model ? SupportLanes::kModelStep
-                               : SupportLanes::kGoOn;
+        L.outcome[k] = L.outer[k] < 0.0 ? SupportLanes::kBoundApart
+                       : settled        ? SupportLanes::kSettled
+                       : model          ? SupportLanes::kModelStep
+                                        : SupportLanes::kGoOn;
         const double invU =
             1.0 / std::sqrt(uNew[0] * uNew[0] + uNew[1] * uNew[1] + uNew[2] * uNew[2]);
         for (int e = 0; e < 3; ++e) {
@@ -215,9 +221,9 @@ DEM_ALWAYS_INLINE void firstStepLanes(SupportLanes& L, std::size_t n) {
 
 DEM_ALWAYS_INLINE void evaluateBody(SupportLanes& L, std::size_t n) {
     tangentLanes(L, n);
-    double hi[W], hj[W], c11[W], c12[W], c22[W];
-    bodyLanes<0>(L, n, hi, L.hi[0], L.hi[1], L.hi[2]);
-    bodyLanes<1>(L, n, hj, c11, c12, c22);
+    double hi[W], hj[W], c11[W], c12[W], c22[W], oi[W], oj[W];
+    bodyLanes<0>(L, n, hi, L.hi[0], L.hi[1], L.hi[2], oi);
+    bodyLanes<1>(L, n, hj, c11, c12, c22, oj);
     // lanes are independent (no alias check)
 #pragma GCC ivdep
     for (std::size_t k = 0; k < n; ++k) {
@@ -226,6 +232,7 @@ DEM_ALWAYS_INLINE void evaluateBody(SupportLanes& L, std::size_t n) {
         L.h[2][k] = L.hi[2][k] + c22[k];
         const double du = L.d[0][k] * L.u[0][k] + L.d[1][k] * L.u[1][k] + L.d[2][k] * L.u[2][k];
         L.g[k] = hi[k] + hj[k] - du;
+        L.outer[k] = oi[k] + oj[k] - du;
     }
     firstStepLanes(L, n);
 }
@@ -259,6 +266,7 @@ void copyInputs(SupportLanes& L, std::size_t k) {
         b.q[k] = b.q[0];
         b.invQ[k] = b.invQ[0];
         b.sphere[k] = b.sphere[0];
+        b.bound[k] = b.bound[0];
     }
 }
 

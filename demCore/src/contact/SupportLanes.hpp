@@ -38,6 +38,7 @@ struct alignas(64) SupportLanes {
         double q[kLanes];      ///< the dual exponent n / (n - 1)
         double invQ[kLanes];   ///< 1 / q
         double sphere[kLanes]; ///< radius of a sphere, 0 for a superquadric
+        double bound[kLanes];  ///< bounding radius
     };
     // inputs
     double u[3][kLanes]; ///< unit direction from i into j
@@ -54,8 +55,13 @@ struct alignas(64) SupportLanes {
     double hi[3][kLanes];   ///< body i's part of them
     // the first step of the narrow phase's Newton iteration, taken from this evaluation
     // (ShapeContact.cpp's Search::newton, its first pass): kGoOn, or how the search ends here
-    static constexpr double kGoOn = 0, kSettled = 1, kModelStep = 2;
-    double outcome[kLanes];    ///< kSettled: apart (g < 0) or converged at u; kModelStep: below
+    static constexpr double kGoOn = 0, kSettled = 1, kModelStep = 2, kBoundApart = 3;
+    /// kBoundApart: apart by bounds of the supports (no evaluation was needed); kSettled: apart
+    /// (g < 0) or converged at u; kModelStep: see below
+    double outcome[kLanes];
+    /// g at u on bounds of the supports (the least of each body's bounding box and sphere): an
+    /// upper bound of g, so the pair is apart where it is negative
+    double outer[kLanes];
     double uEnd[3][kLanes];    ///< kModelStep: the direction after the step on the quadratic model
     double gEnd[kLanes];       ///< and g there
     double pEnd[2][3][kLanes]; ///< and the support points slid along

@@ -121,6 +121,9 @@ struct PairSweep {
     /// the travel is below T + G, and is not examined again until then.
     double travel = 0.0;
     ShapeContactSettings shapeSettings{};
+    /// each non-spherical particle's rotation matrix (body to world) this step, computed once
+    /// for all its pairs (nullptr: from the quaternions, pair by pair)
+    const Mat3* rotation = nullptr;
     /// NeighbourList::rowBlocks, and the halo buffers (NeighbourList::haloSize loads each)
     const RowBlock* blocks = nullptr;
     std::size_t nBlocks = 0;
@@ -174,12 +177,14 @@ DEM_ALWAYS_INLINE ContactForce evaluateLaw(const Law& law, const ContactGeometry
 /// pairs of a row examined together (rows of large particles among small ones are long)
 constexpr std::uint32_t kChunk = 64;
 
-/// Particle i of the store as the narrow phase sees it.
-inline ContactBody contactBody(const ParticleStore& p, std::size_t i) {
+/// Particle i of the store as the narrow phase sees it; rotation: the particles' rotation
+/// matrices, or nullptr to make i's from its quaternion.
+inline ContactBody contactBody(const ParticleStore& p, std::size_t i,
+                               const Mat3* rotation = nullptr) {
     const std::int32_t k = p.shape[i];
     if (k < 0) return {p.x[i], Mat3::Identity(), nullptr, p.radius[i]};
-    return {p.x[i], p.q[i].toRotationMatrix(), &p.shapes[static_cast<std::size_t>(k)].geometry,
-            p.radius[i]};
+    return {p.x[i], rotation ? rotation[i] : Mat3(p.q[i].toRotationMatrix()),
+            &p.shapes[static_cast<std::size_t>(k)].geometry, p.radius[i]};
 }
 
 /// Pairs with a non-spherical particle waiting for the narrow phase, which takes them a batch at a
@@ -242,8 +247,8 @@ void shapedPair(PairSweep& s, std::uint32_t i, std::uint32_t j, std::uint32_t k,
         return;
     }
     const std::size_t b = pend.n++;
-    pend.bi[b] = contactBody(s.p, i);
-    pend.bj[b] = contactBody(s.p, j);
+    pend.bi[b] = contactBody(s.p, i, s.rotation);
+    pend.bj[b] = contactBody(s.p, j, s.rotation);
     pend.guess[b] = hint.direction;
     pend.i[b] = i, pend.j[b] = j, pend.k[b] = k;
     pend.law[b] = &law;

@@ -344,10 +344,18 @@ void Simulation::pairContacts() {
     constexpr std::size_t kSumChunk = 4096; // particles summed together
     const std::size_t nChunks = (n + kSumChunk - 1) / kSumChunk;
 
+    const bool shapes = !nlist_.contactHints().empty();
+    if (shapes) rotation_.resize(n);
 #pragma omp parallel num_threads(nThreads)
     {
         ThreadLocal& tl = threadLocal_[omp_get_thread_num()];
         tl.counter.clear();
+        if (shapes) {
+            // once per particle, not once per pair (a body is in several); ends in a barrier
+#pragma omp for schedule(static)
+            for (std::size_t i = 0; i < n; ++i)
+                if (!p.isSphere(i)) rotation_[i] = p.q[i].toRotationMatrix();
+        }
         PairSweep sweep{p,
                         off.data(),
                         nlist_.neighbours().data(),
@@ -367,6 +375,7 @@ void Simulation::pairContacts() {
         sweep.haloTorque = haloTorque_.data();
         sweep.claims = blockClaims_.data();
         sweep.stamp = claimStamp_;
+        if (shapes) sweep.rotation = rotation_.data();
         kernel_(sweep); // ends in its loop's barrier: every halo complete
 #pragma omp for schedule(static)
         for (std::size_t c = 0; c < nChunks; ++c) {

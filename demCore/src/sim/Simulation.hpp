@@ -195,6 +195,8 @@ class Simulation {
     std::vector<ThreadLocal> threadLocal_;
     /// the pair loop's loads beyond each block's rows (NeighbourList::rowBlocks)
     std::vector<Vec3> haloForce_, haloTorque_;
+    /// the non-spherical particles' rotation matrices of this step (PairSweep::rotation)
+    std::vector<Mat3> rotation_;
     /// who runs each block this step (PairSweep::claims); the stamp counts the pair loops run
     std::vector<std::atomic<std::uint64_t>> blockClaims_;
     std::uint64_t claimStamp_ = 0;
