@@ -157,6 +157,11 @@ SupportValue superquadricSupport(const Superquadric& s, const Vec3& d) {
     return assemble(ax, z, out.value, g, H);
 }
 
+Vec3 superquadricSupportPoint(const Superquadric& s, const Vec3& d) {
+    // one exponent: no Hessian needed
+    return s.n1 == s.n2 ? oneExponentSupportForm(s, d).point : superquadricSupport(s, d).point;
+}
+
 SupportValue sphereSupport(double r, const Vec3& d) {
     SupportValue sv;
     sv.h = r;

@@ -38,6 +38,15 @@ struct SupportForm {
 /// Body-frame support of a one-exponent superquadric along the unit direction d.
 SupportForm oneExponentSupportForm(const Superquadric& s, const Vec3& d);
 
+/// The support point alone (body frame), for either form: what a flat wall needs.
+Vec3 superquadricSupportPoint(const Superquadric& s, const Vec3& d);
+
+/// An upper bound of the support function along the unit direction d (body frame) with no
+/// powers: the bounding box's, a|d_x| + b|d_y| + c|d_z| (the shape lies inside its box).
+inline double boxSupport(const Superquadric& s, const Vec3& d) {
+    return s.halfAxes.cwiseProduct(d).cwiseAbs().sum();
+}
+
 /// Same for a sphere of radius r: h = r, point = r d, hessian = r (I - d d^T).
 SupportValue sphereSupport(double r, const Vec3& d);
 

@@ -34,7 +34,7 @@ inline Vec3 deepestPoint(const ParticleStore& p, std::size_t i, const Vec3& n,
                          double margin = 0.0) {
     if (p.isSphere(i) || margin > 0.0) return p.x[i] - p.radius[i] * n;
     const Superquadric& s = p.shapes[static_cast<std::size_t>(p.shape[i])].geometry;
-    return p.x[i] + p.q[i] * superquadricSupport(s, p.q[i].conjugate() * Vec3(-n)).point;
+    return p.x[i] + p.q[i] * superquadricSupportPoint(s, p.q[i].conjugate() * Vec3(-n));
 }
 
 class Wall {

@@ -33,6 +33,12 @@ bool flatTouch(const ParticleStore& p, std::size_t i, const Vec3& o, const Vec3&
                std::int32_t element, double margin, WallTouch& out) {
     const double dc = (p.x[i] - o).dot(n);
     if (dc > p.radius[i] + margin || dc < -p.radius[i] - margin) return false;
+    if (!p.isSphere(i) && margin == 0.0) {
+        // a shape that its bounding box keeps off the face needs no support point (most of a
+        // bed's candidates): the box reaches no deeper along -n than the shape itself
+        const Superquadric& s = p.shapes[static_cast<std::size_t>(p.shape[i])].geometry;
+        if (dc >= boxSupport(s, p.q[i].conjugate() * n)) return false;
+    }
     const Vec3 deep = deepestPoint(p, i, n, margin);
     const double overlap = -(deep - o).dot(n);
     if (!(overlap > -margin)) return false;
