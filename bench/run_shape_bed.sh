@@ -6,7 +6,8 @@
 #
 # Both beds: N grains of 4 mm volume-equivalent diameter, density 2500, linear spring-dashpot
 # kn = 1e5 N/m, e = 0.5, mu = 0.5, poured from a lattice into a 40 x 40 mm box and settled for
-# SETTLE seconds; then TIMED steps from the restart, single thread, timed by demRun's "wall time".
+# SETTLE seconds; then TIMED steps from the restart, single thread, timed by demRun's "wall time",
+# the two beds' timed runs alternating, REPEAT of each, the fastest kept.
 # Both use the superquadric bed's time step (t_c/20 with its off-centre collision mass), so they
 # solve the same problem. Prints particle-steps/s of each, the ratio, contacts per particle and
 # the narrow phase's support evaluations per pair-step, fallbacks and unresolved contacts.
@@ -38,6 +39,8 @@ report() { # dir
     awk '/wall time/ {w=$3} /simulated/ {s=$5} END {print w, s}' "$1/timed.log"
 }
 declare -A RATE
+# both beds settled first, then their timed runs alternate (spheres, shapes, spheres, ...), so
+# that a drift of this machine's speed during the run does not favour either bed
 for kind in spheres shapes; do
     dir=$WORK/$kind
     rm -rf "$dir" && mkdir -p "$dir"
@@ -52,20 +55,24 @@ for kind in spheres shapes; do
     endTimed=$(python3 -c "print($SETTLE + $TIMED * $DT)")
     # one log line, at the end of the timed phase (it gives the contact count)
     make_case "$endTimed" "$(python3 -c "print($TIMED * $DT * 0.999)")" > "$dir/dem.yaml"
-    best=""
-    for ((r = 1; r <= REPEAT; r++)); do
+done
+for ((r = 1; r <= REPEAT; r++)); do
+    for kind in spheres shapes; do
+        dir=$WORK/$kind
         cp -r "$dir/restart" "$dir/restart.settled" 2>/dev/null || true
         "$DEMRUN" "$dir" -threads 1 -restart > "$dir/timed.log" 2>&1 || { tail "$dir/timed.log"; exit 1; }
         rm -rf "$dir/restart" && mv "$dir/restart.settled" "$dir/restart"
         read -r wall steps < <(report "$dir")
         rate=$(python3 -c "print($N * $steps / $wall)")
-        best=$(python3 -c "print(max(${best:-0}, $rate))")
+        RATE[$kind]=$(python3 -c "print(max(${RATE[$kind]:-0}, $rate))")
         cp "$dir/timed.log" "$dir/timed.$r.log"
     done
-    RATE[$kind]=$best
+done
+for kind in spheres shapes; do
+    dir=$WORK/$kind
     contacts=$(awk '/^time / {for (k = 1; k <= NF; ++k) if ($k == "contacts") c = $(k + 1)} END {print c}' "$dir/timed.log")
     narrow=$(grep "narrow phase" "$dir/timed.log" || true)
-    printf "%-8s %12.0f particle-steps/s  contacts/particle %.2f  %s\n" "$kind" "$best" \
+    printf "%-8s %12.0f particle-steps/s  contacts/particle %.2f  %s\n" "$kind" "${RATE[$kind]}" \
         "$(python3 -c "print($contacts / $N)")" "${narrow:+| $narrow}"
 done
 python3 -c "print('superquadric bed costs %.2fx the sphere bed per particle-step' % (${RATE[spheres]} / ${RATE[shapes]}))"
