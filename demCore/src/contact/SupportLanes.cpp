@@ -10,36 +10,6 @@
 
 namespace dem {
 
-bool laneable(const ContactBody& b) {
-    return !b.shape || b.shape->n1 == b.shape->n2;
-}
-
-void setLaneBody(SupportLanes& lanes, int side, std::size_t k, const ContactBody& b) {
-    SupportLanes::Body& L = lanes.body[side];
-    if (b.shape) {
-        for (int r = 0; r < 3; ++r)
-            for (int c = 0; c < 3; ++c)
-                L.R[3 * r + c][k] = b.rotation(r, c);
-        for (int a = 0; a < 3; ++a)
-            L.ax[a][k] = b.shape->halfAxes[a];
-        L.q[k] = b.shape->n1 / (b.shape->n1 - 1.0);
-        L.invQ[k] = (b.shape->n1 - 1.0) / b.shape->n1;
-        L.sphere[k] = 0.0;
-        L.bound[k] = b.radius;
-    } else {
-        // a sphere's lane still runs the superquadric arithmetic (then thrown away): give it a
-        // harmless one, the sphere itself with q = 2
-        for (int r = 0; r < 9; ++r)
-            L.R[r][k] = r % 4 == 0 ? 1.0 : 0.0;
-        for (int a = 0; a < 3; ++a)
-            L.ax[a][k] = b.radius;
-        L.q[k] = 2.0;
-        L.invQ[k] = 0.5;
-        L.sphere[k] = b.radius;
-        L.bound[k] = b.radius;
-    }
-}
-
 namespace {
 
 constexpr std::size_t W = SupportLanes::kLanes;
@@ -90,7 +60,8 @@ DEM_ALWAYS_INLINE void bodyLanes(SupportLanes& L, std::size_t n, double* value, 
             a2[a] = R[a] * t2[0] + R[3 + a] * t2[1] + R[6 + a] * t2[2];
         }
         const double A[3] = {b.ax[0][k], b.ax[1][k], b.ax[2][k]};
-        const double q = b.q[k];
+        // the dual exponent q = n / (n - 1) and 1 / q, divided here in vector lanes
+        const double q = b.n[k] / (b.n[k] - 1.0), invQ = (b.n[k] - 1.0) / b.n[k];
         double z[3], w[3];
         for (int a = 0; a < 3; ++a)
             z[a] = A[a] * db[a], w[a] = std::abs(z[a]);
@@ -108,7 +79,7 @@ DEM_ALWAYS_INLINE void bodyLanes(SupportLanes& L, std::size_t n, double* value, 
         const double pLo = rLo > 1e-150 ? exp2Lanes(q * log2Lanes(rLo)) : 0.0;
         const double sum = 1.0 + pMid + pLo;
         const double invSum = 1.0 / sum;
-        const double hq = top * exp2Lanes(log2Lanes(sum) * b.invQ[k]);
+        const double hq = top * exp2Lanes(log2Lanes(sum) * invQ);
         // each component's power back in its place: (w/top)^q = 1 for the largest (the first
         // of equal ones takes it; ties give equal powers anyway)
         double P[3], invW[3];
@@ -263,8 +234,7 @@ void copyInputs(SupportLanes& L, std::size_t k) {
             b.R[r][k] = b.R[r][0];
         for (int a = 0; a < 3; ++a)
             b.ax[a][k] = b.ax[a][0];
-        b.q[k] = b.q[0];
-        b.invQ[k] = b.invQ[0];
+        b.n[k] = b.n[0];
         b.sphere[k] = b.sphere[0];
         b.bound[k] = b.bound[0];
     }

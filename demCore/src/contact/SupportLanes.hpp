@@ -35,8 +35,7 @@ struct alignas(64) SupportLanes {
     struct Body {
         double R[9][kLanes];   ///< body-to-world rotation, row-major
         double ax[3][kLanes];  ///< half-axes a, b, c
-        double q[kLanes];      ///< the dual exponent n / (n - 1)
-        double invQ[kLanes];   ///< 1 / q
+        double n[kLanes];      ///< the exponent (2 for a sphere)
         double sphere[kLanes]; ///< radius of a sphere, 0 for a superquadric
         double bound[kLanes];  ///< bounding radius
     };
@@ -68,10 +67,34 @@ struct alignas(64) SupportLanes {
 };
 
 /// Whether body b can take a lane (a sphere or a one-exponent superquadric).
-bool laneable(const ContactBody& b);
+inline bool laneable(const ContactBody& b) {
+    return !b.shape || b.shape->n1 == b.shape->n2;
+}
 
 /// Puts body b (side 0: i, 1: j) into lane k.
-void setLaneBody(SupportLanes& lanes, int side, std::size_t k, const ContactBody& b);
+inline void setLaneBody(SupportLanes& lanes, int side, std::size_t k, const ContactBody& b) {
+    SupportLanes::Body& L = lanes.body[side];
+    if (b.shape) {
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c)
+                L.R[3 * r + c][k] = b.rotation(r, c);
+        for (int a = 0; a < 3; ++a)
+            L.ax[a][k] = b.shape->halfAxes[a];
+        L.n[k] = b.shape->n1;
+        L.sphere[k] = 0.0;
+        L.bound[k] = b.radius;
+    } else {
+        // a sphere's lane still runs the superquadric arithmetic (then thrown away): give it a
+        // harmless one, the sphere itself (n = 2)
+        for (int r = 0; r < 9; ++r)
+            L.R[r][k] = r % 4 == 0 ? 1.0 : 0.0;
+        for (int a = 0; a < 3; ++a)
+            L.ax[a][k] = b.radius;
+        L.n[k] = 2.0;
+        L.sphere[k] = b.radius;
+        L.bound[k] = b.radius;
+    }
+}
 
 /// Evaluates lanes [0, n), 0 < n <= kLanes. Lanes from n up to the next multiple of 4 are
 /// overwritten with copies of lane 0 and evaluated too (whole vectors only).

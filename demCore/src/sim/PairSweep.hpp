@@ -187,6 +187,21 @@ inline ContactBody contactBody(const ParticleStore& p, std::size_t i,
             &p.shapes[static_cast<std::size_t>(k)].geometry, p.radius[i]};
 }
 
+/// contactBody(p, i, rotation) written into b in place (a sphere's rotation is left as it was:
+/// the narrow phase does not read it).
+inline void setContactBody(ContactBody& b, const ParticleStore& p, std::size_t i,
+                           const Mat3* rotation) {
+    const std::int32_t k = p.shape[i];
+    b.x = p.x[i];
+    b.radius = p.radius[i];
+    if (k < 0) {
+        b.shape = nullptr;
+        return;
+    }
+    b.shape = &p.shapes[static_cast<std::size_t>(k)].geometry;
+    b.rotation = rotation ? rotation[i] : Mat3(p.q[i].toRotationMatrix());
+}
+
 /// Pairs with a non-spherical particle waiting for the narrow phase, which takes them a batch at a
 /// time (shapeContacts: their first evaluations run together in vector lanes).
 template <class Law> struct PendingShapes {
@@ -247,8 +262,8 @@ void shapedPair(PairSweep& s, std::uint32_t i, std::uint32_t j, std::uint32_t k,
         return;
     }
     const std::size_t b = pend.n++;
-    pend.bi[b] = contactBody(s.p, i, s.rotation);
-    pend.bj[b] = contactBody(s.p, j, s.rotation);
+    setContactBody(pend.bi[b], s.p, i, s.rotation);
+    setContactBody(pend.bj[b], s.p, j, s.rotation);
     pend.guess[b] = hint.direction;
     pend.i[b] = i, pend.j[b] = j, pend.k[b] = k;
     pend.law[b] = &law;
