@@ -72,32 +72,21 @@ double outerSupport(const ContactBody& b, const Vec3& dir) {
 
 class Search {
   public:
-    /// lanes: where both bodies can take a lane, scratch for the evaluations (else nullptr)
-    Search(const ContactBody& i, const ContactBody& j, const ShapeContactSettings& s,
-           SupportLanes* lanes)
-        : bi_(i), bj_(j), set_(s), lanes_(lanes), d_(j.x - i.x), size_(i.radius + j.radius) {}
+    Search(const ContactBody& i, const ContactBody& j, const ShapeContactSettings& s)
+        : bi_(i), bj_(j), set_(s), d_(j.x - i.x), size_(i.radius + j.radius) {}
 
+    /// g at u. The first evaluation of a pair comes from the lanes (SupportLanes.hpp, take());
+    /// the later ones, which come one at a time, take the scalar support functions, which cost
+    /// less alone than a padded vector of lanes.
     Trial eval(const Vec3& u) {
         ++evaluations;
         Trial t;
-        if (lanes_) {
-            // one lane, as the first evaluations of a batch are done (SupportLanes.hpp)
-            SupportLanes& L = *lanes_;
-            for (int a = 0; a < 3; ++a)
-                L.u[a][0] = u[a], L.d[a][0] = d_[a];
-            L.size[0] = size_;
-            setLaneBody(L, 0, 0, bi_);
-            setLaneBody(L, 1, 0, bj_);
-            evaluateSupportLanes(L, 1);
-            t = fromLane(L, 0);
-        } else {
-            t.u = u;
-            t.h11 = t.h12 = t.h22 = 0.0;
-            tangentBasis(u, t.t1, t.t2);
-            const double hi = addSupport(bi_, u, t.pi, t);
-            t.i11 = t.h11, t.i12 = t.h12, t.i22 = t.h22;
-            t.g = hi + addSupport(bj_, -u, t.pj, t) - d_.dot(u);
-        }
+        t.u = u;
+        t.h11 = t.h12 = t.h22 = 0.0;
+        tangentBasis(u, t.t1, t.t2);
+        const double hi = addSupport(bi_, u, t.pi, t);
+        t.i11 = t.h11, t.i12 = t.h12, t.i22 = t.h22;
+        t.g = hi + addSupport(bj_, -u, t.pj, t) - d_.dot(u);
         if (t.g < best.g) best = t;
         return t;
     }
@@ -277,7 +266,6 @@ class Search {
     const ContactBody& bi_;
     const ContactBody& bj_;
     const ShapeContactSettings& set_;
-    SupportLanes* lanes_;
     Vec3 d_;
     double size_;
 };
@@ -368,7 +356,7 @@ void shapeContacts(const ContactBody* bi, const ContactBody* bj, const Vec3* gue
         } else if (st[k].outer < 0.0) {
             out[k] = apart(st[k]);
         } else {
-            Search s(bi[k], bj[k], settings, nullptr);
+            Search s(bi[k], bj[k], settings);
             out[k] = finish(s, bi[k], bj[k], st[k], s.eval(st[k].u));
         }
     }
@@ -377,8 +365,8 @@ void shapeContacts(const ContactBody* bi, const ContactBody* bj, const Vec3* gue
     lanes.modelTolerance = settings.modelTolerance;
     evaluateSupportLanes(lanes, used);
     // Most pairs end at their first evaluation (apart, converged, or a step on the quadratic
-    // model, all decided in the lanes); the others go on by themselves, from their first
-    // evaluations, kept before the lanes are reused for the later ones.
+    // model, all decided in the lanes); the others go on by themselves from their first
+    // evaluations.
     Trial first[kShapeBatch];
     std::size_t goOn[kShapeBatch], nGoOn = 0;
     for (std::size_t l = 0; l < used; ++l) {
@@ -409,7 +397,7 @@ void shapeContacts(const ContactBody* bi, const ContactBody* bj, const Vec3* gue
     }
     for (std::size_t m = 0; m < nGoOn; ++m) {
         const std::size_t l = goOn[m], k = lanePair[l];
-        Search s(bi[k], bj[k], settings, &lanes);
+        Search s(bi[k], bj[k], settings);
         out[k] = finish(s, bi[k], bj[k], st[k], s.take(first[m]));
     }
 }

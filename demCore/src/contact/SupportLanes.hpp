@@ -12,9 +12,10 @@
 // evaluation, that is most of the narrow phase.
 //
 // A lane holds a sphere or a one-exponent superquadric (n1 = n2) per body; the two-exponent
-// form keeps the scalar support function (laneable()). Every evaluation of the narrow phase of
-// such pairs goes through here, the first ones many at a time and later ones of the Newton
-// iteration one at a time, so a contact does not depend on which others shared its batch.
+// form keeps the scalar support function (laneable()). The first evaluation of every such pair
+// goes through here, even a pair that comes alone, so a contact does not depend on which others
+// shared its batch; the later evaluations of the Newton iteration, which come one at a time,
+// take the scalar support functions (cheaper alone than a padded vector).
 //
 // Compiled for any x86-64, AVX2 and AVX-512 (the widest the CPU has is taken); as in
 // sim/BatchedSphereSweep.hpp the three give the same bits. The lanes compute both sides of
