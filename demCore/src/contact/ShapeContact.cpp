@@ -66,8 +66,7 @@ double addSupport(const ContactBody& b, const Vec3& dir, Vec3& p, Trial& t) {
 /// least of its bounding box's and bounding sphere's (a superquadric lies inside both).
 double outerSupport(const ContactBody& b, const Vec3& dir) {
     if (!b.shape) return b.radius;
-    const Vec3 z = b.shape->halfAxes.cwiseProduct(b.rotation.transpose() * dir);
-    return std::min(std::abs(z.x()) + std::abs(z.y()) + std::abs(z.z()), b.radius);
+    return std::min(boxSupport(*b.shape, b.rotation.transpose() * dir), b.radius);
 }
 
 class Search {

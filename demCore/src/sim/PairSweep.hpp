@@ -177,18 +177,9 @@ DEM_ALWAYS_INLINE ContactForce evaluateLaw(const Law& law, const ContactGeometry
 /// pairs of a row examined together (rows of large particles among small ones are long)
 constexpr std::uint32_t kChunk = 64;
 
-/// Particle i of the store as the narrow phase sees it; rotation: the particles' rotation
-/// matrices, or nullptr to make i's from its quaternion.
-inline ContactBody contactBody(const ParticleStore& p, std::size_t i,
-                               const Mat3* rotation = nullptr) {
-    const std::int32_t k = p.shape[i];
-    if (k < 0) return {p.x[i], Mat3::Identity(), nullptr, p.radius[i]};
-    return {p.x[i], rotation ? rotation[i] : Mat3(p.q[i].toRotationMatrix()),
-            &p.shapes[static_cast<std::size_t>(k)].geometry, p.radius[i]};
-}
-
-/// contactBody(p, i, rotation) written into b in place (a sphere's rotation is left as it was:
-/// the narrow phase does not read it).
+/// Particle i of the store as the narrow phase sees it, written into b in place; rotation: the
+/// particles' rotation matrices, or nullptr to make i's from its quaternion. A sphere's rotation
+/// is left as it was (the narrow phase does not read it).
 inline void setContactBody(ContactBody& b, const ParticleStore& p, std::size_t i,
                            const Mat3* rotation) {
     const std::int32_t k = p.shape[i];
@@ -200,6 +191,14 @@ inline void setContactBody(ContactBody& b, const ParticleStore& p, std::size_t i
     }
     b.shape = &p.shapes[static_cast<std::size_t>(k)].geometry;
     b.rotation = rotation ? rotation[i] : Mat3(p.q[i].toRotationMatrix());
+}
+
+/// The same as a fresh value (a sphere's rotation the identity).
+inline ContactBody contactBody(const ParticleStore& p, std::size_t i,
+                               const Mat3* rotation = nullptr) {
+    ContactBody b;
+    setContactBody(b, p, i, rotation);
+    return b;
 }
 
 /// Pairs with a non-spherical particle waiting for the narrow phase, which takes them a batch at a
