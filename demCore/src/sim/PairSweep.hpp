@@ -20,6 +20,7 @@
 #include "contact/ContactBatch.hpp"
 #include "contact/ContactLaw.hpp"
 #include "contact/ShapeContact.hpp"
+#include "core/BatchIsa.hpp"
 #include "neighbour/NeighbourList.hpp"
 #include "particles/ParticleStore.hpp"
 
@@ -201,6 +202,76 @@ inline ContactBody contactBody(const ParticleStore& p, std::size_t i,
     return b;
 }
 
+/// Whether Law evaluates batches of sphere contacts (has computeBatch, see LinearSpringDashpot).
+template <class Law, class = void> struct HasBatch : std::false_type {};
+template <class Law>
+struct HasBatch<Law, std::void_t<decltype(std::declval<const Law&>().computeBatch(
+                         std::declval<SphereContactBatch&>(), 0.0))>> : std::true_type {};
+
+/// Law::computeBatch compiled for each instruction set, the widest the CPU has taken (the same
+/// bits in all: core/BatchIsa.hpp).
+template <class Law> void lawBatchGeneric(const Law& law, SphereContactBatch& b, double dt) {
+    law.computeBatch(b, dt);
+}
+#if defined(__x86_64__) && defined(__GNUC__)
+template <class Law>
+__attribute__((target("avx2"))) void lawBatchAvx2(const Law& law, SphereContactBatch& b,
+                                                  double dt) {
+    law.computeBatch(b, dt);
+}
+template <class Law>
+__attribute__((target("avx512f,avx512vl,avx512dq"))) void
+lawBatchAvx512(const Law& law, SphereContactBatch& b, double dt) {
+    law.computeBatch(b, dt);
+}
+#endif
+template <class Law> void lawBatch(const Law& law, SphereContactBatch& b, double dt) {
+    switch (batchIsa()) {
+#if defined(__x86_64__) && defined(__GNUC__)
+    case BatchIsa::avx512:
+        lawBatchAvx512(law, b, dt);
+        return;
+    case BatchIsa::avx2:
+        lawBatchAvx2(law, b, dt);
+        return;
+#endif
+    default:
+        lawBatchGeneric(law, b, dt);
+    }
+}
+
+/// The touching pairs of one flush of the narrow phase, for a law that takes batches: its
+/// evaluation of one contact is a chain of square roots and divisions, so the contacts of a
+/// flush run side by side in vector lanes (as sphere contacts do, BatchedSphereSweep.hpp).
+template <class Law> struct ShapeLawLanes {
+    SphereContactBatch b; ///< (lanes [0, b.n) written before use: no initialisation)
+    const Law* law = nullptr;
+    std::uint32_t i[kShapeBatch], j[kShapeBatch], k[kShapeBatch];
+    Vec3 ai[kShapeBatch], aj[kShapeBatch]; ///< arms from each centre to the contact point
+    double frac[kShapeBatch];              ///< overlap / smaller diameter
+};
+
+/// Evaluates the lanes' law and adds the loads, springs and counts back, in lane order (which is
+/// the pairs' order: the sums are those of one contact after the other).
+template <class Law> void runShapeLaw(PairSweep& s, ShapeLawLanes<Law>& L) {
+    SphereContactBatch& b = L.b;
+    if (b.n == 0) return;
+    lawBatch(*L.law, b, s.dt);
+    ContactStats& stats = s.counter.stats;
+    for (unsigned c = 0; c < b.n; ++c) {
+        const Vec3 f(b.fx[c], b.fy[c], b.fz[c]);
+        const Vec3 roll = b.rolling ? Vec3(b.tx[c], b.ty[c], b.tz[c]) : Vec3::Zero();
+        s.target.add(L.i[c], f, L.ai[c].cross(f) + roll);
+        s.target.add(L.j[c], -f, -(L.aj[c].cross(f) + roll));
+        s.history[L.k[c]].tangentialSpring = Vec3(b.sx[c], b.sy[c], b.sz[c]);
+        ++stats.contacts;
+        stats.meanOverlap += L.frac[c];
+        stats.maxOverlap = std::max(stats.maxOverlap, L.frac[c]);
+        stats.elasticEnergy += b.elastic[c];
+    }
+    b.n = 0;
+}
+
 /// Pairs with a non-spherical particle waiting for the narrow phase, which takes them a batch at a
 /// time (shapeContacts: their first evaluations run together in vector lanes).
 template <class Law> struct PendingShapes {
@@ -219,6 +290,10 @@ template <class Law, bool Energy> void flushShapes(PairSweep& s, PendingShapes<L
     ShapeContact cs[kShapeBatch];
     shapeContacts(pend.bi, pend.bj, pend.guess, pend.n, cs, s.shapeSettings);
     const ParticleStore& p = s.p;
+    // without energy books a law with computeBatch takes the touching pairs in lanes
+    constexpr bool kLanes = !Energy && HasBatch<Law>::value;
+    std::conditional_t<kLanes, ShapeLawLanes<Law>, char> lanes;
+    if constexpr (kLanes) lanes.b.n = 0;
     for (std::size_t b = 0; b < pend.n; ++b) {
         const ShapeContact& c = cs[b];
         const std::uint32_t i = pend.i[b], j = pend.j[b], k = pend.k[b];
@@ -239,6 +314,26 @@ template <class Law, bool Energy> void flushShapes(PairSweep& s, PendingShapes<L
         const double rei = p.equivalentRadius(i), rej = p.equivalentRadius(j);
         g.effRadius = rei * rej / (rei + rej);
         g.effMass = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
+        if constexpr (kLanes) {
+            if (pend.law[b] != lanes.law) { // one law per batch (one material: never taken)
+                runShapeLaw(s, lanes);
+                lanes.law = pend.law[b];
+            }
+            SphereContactBatch& L = lanes.b;
+            const unsigned c = L.n++;
+            L.nx[c] = g.normal.x(), L.ny[c] = g.normal.y(), L.nz[c] = g.normal.z();
+            L.overlap[c] = g.overlap;
+            L.vx[c] = g.vRel.x(), L.vy[c] = g.vRel.y(), L.vz[c] = g.vRel.z();
+            L.wx[c] = g.omegaRel.x(), L.wy[c] = g.omegaRel.y(), L.wz[c] = g.omegaRel.z();
+            L.effRadius[c] = g.effRadius;
+            L.effMass[c] = g.effMass;
+            const Vec3& spring = s.history[k].tangentialSpring;
+            L.sx[c] = spring.x(), L.sy[c] = spring.y(), L.sz[c] = spring.z();
+            lanes.i[c] = i, lanes.j[c] = j, lanes.k[c] = k;
+            lanes.ai[c] = ai, lanes.aj[c] = aj;
+            lanes.frac[c] = g.overlap / (2.0 * std::min(rei, rej));
+            continue;
+        }
         const ContactForce f = evaluateLaw(*pend.law[b], g, s.history[k], s.dt);
         s.target.add(i, f.force, ai.cross(f.force) + f.rollingTorque);
         s.target.add(j, -f.force, -(aj.cross(f.force) + f.rollingTorque));
@@ -247,6 +342,7 @@ template <class Law, bool Energy> void flushShapes(PairSweep& s, PendingShapes<L
             s.counter.book(f, {i, static_cast<std::int32_t>(j), ai, aj, f.force, f.normalDamping,
                                f.tangentialDamping, f.friction, f.rollingTorque});
     }
+    if constexpr (kLanes) runShapeLaw(s, lanes);
     pend.n = 0;
 }
 
@@ -363,12 +459,6 @@ template <class Law, bool Energy, bool Shapes> void sweepPairsImpl(PairSweep& s)
         sweepRows<Law, Energy, Shapes>(s, s.blocks[blk].begin, s.blocks[blk].end);
     }
 }
-
-/// Whether Law evaluates batches of sphere contacts (has computeBatch, see LinearSpringDashpot).
-template <class Law, class = void> struct HasBatch : std::false_type {};
-template <class Law>
-struct HasBatch<Law, std::void_t<decltype(std::declval<const Law&>().computeBatch(
-                         std::declval<SphereContactBatch&>(), 0.0))>> : std::true_type {};
 
 /// The batched pair loop of sphere runs without energy books (sim/BatchedSphereSweep.hpp; the
 /// law's file includes it).
