@@ -3,7 +3,8 @@
 // phase's lanes (contact/SupportLanes.hpp) against the scalar support functions, batched
 // contacts against one-at-a-time ones bit for bit, and no floating-point trap on any lane; the
 // rotation lanes (particles/RotationLanes.hpp) against the scalar rigid-body step, and a free
-// asymmetric body turned by them keeps its energy and angular momentum.
+// asymmetric body turned by them keeps its energy and angular momentum; the flat walls' support
+// points in lanes (walls/FlatTouchBatch.hpp) against the scalar ones, batched against alone.
 #include "ShapeContactReference.hpp"
 
 #include "contact/SupportLanes.hpp"
@@ -12,6 +13,7 @@
 #include "particles/RigidRotation.hpp"
 #include "particles/RotationLanes.hpp"
 #include "shapes/SupportFunction.hpp"
+#include "walls/FlatTouchBatch.hpp"
 
 #include <gtest/gtest.h>
 
@@ -100,16 +102,22 @@ void scalarSupport(const ContactBody& b, const Vec3& dir, const Vec3& t1, const 
     c[0] = t1.dot(H * t1), c[1] = t1.dot(H * t2), c[2] = t2.dot(H * t2);
 }
 
+/// n random shapes of size 2 mm with one exponent (what the lanes take)
+std::vector<Superquadric> oneExponentShapes(std::mt19937_64& rng, int n) {
+    std::vector<Superquadric> shapes;
+    for (int k = 0; k < n; ++k) {
+        Superquadric s = randomShape(rng, 0.002);
+        s.n2 = s.n1;
+        shapes.push_back(s);
+    }
+    return shapes;
+}
+
 } // namespace
 
 TEST(SupportLanes, AgreeWithTheScalarSupportFunctions) {
     std::mt19937_64 rng(3);
-    std::vector<Superquadric> shapes;
-    for (int k = 0; k < 64; ++k) {
-        Superquadric s = randomShape(rng, 0.002);
-        s.n2 = s.n1; // lanes take one exponent
-        shapes.push_back(s);
-    }
+    std::vector<Superquadric> shapes = oneExponentShapes(rng, 64);
     shapes.push_back(Superquadric::uniform(0.002, 0.0014, 0.001, 4.0));
     for (int round = 0; round < 40; ++round) {
         SupportLanes L;
@@ -364,4 +372,119 @@ TEST(VectorLanes, EveryInstructionSetGivesTheSameBits) {
             ASSERT_EQ(rotations[f].angularVelocity(k), rotations[0].angularVelocity(k));
         }
     EXPECT_GE(forms.size(), 1u);
+}
+
+TEST(SupportPointLanes, AgreeWithTheScalarSupportPointInEveryFormAndBatch) {
+    IsaGuard guard;
+    std::mt19937_64 rng(7);
+    std::vector<Superquadric> shapes = oneExponentShapes(rng, 32);
+    shapes.push_back(Superquadric::uniform(0.002, 0.0014, 0.001, 10.0));
+    shapes.push_back(Superquadric::uniform(0.002, 0.0015, 0.001, 2.0));
+    const std::vector<BatchIsa> forms = formsHere();
+    for (int round = 0; round < 30; ++round) {
+        const std::size_t n = 1 + round % SupportPointLanes::kLanes;
+        SupportPointLanes L;
+        const Superquadric* s[SupportPointLanes::kLanes];
+        Mat3 R[SupportPointLanes::kLanes];
+        Vec3 d[SupportPointLanes::kLanes];
+        for (std::size_t k = 0; k < n; ++k) {
+            s[k] = &shapes[rng() % shapes.size()];
+            // some bodies unturned and along a body axis: components exactly zero
+            R[k] = k % 4 == 3 ? Mat3::Identity() : randomRotation(rng);
+            d[k] = k % 4 == 3 ? Vec3(-Vec3::UnitZ()) : randomUnit(rng);
+            L.set(k, *s[k], R[k], d[k]);
+        }
+        std::vector<SupportPointLanes> byForm(forms.size(), L);
+        for (std::size_t f = 0; f < forms.size(); ++f) {
+            batchIsaOverride() = forms[f];
+            evaluateSupportPoints(byForm[f], n);
+        }
+        batchIsaOverride() = BatchIsa::automatic;
+        const SupportPointLanes& out = byForm[0];
+        for (std::size_t k = 0; k < n; ++k) {
+            const Vec3 scalar = R[k] * superquadricSupportPoint(*s[k], R[k].transpose() * d[k]);
+            EXPECT_LT((out.point(k) - scalar).norm(), 1e-13 * 0.002) << "lane " << k;
+            EXPECT_NEAR(out.h[k], scalar.dot(d[k]), 1e-13 * 0.002) << "lane " << k;
+            for (std::size_t f = 1; f < forms.size(); ++f)
+                ASSERT_EQ(byForm[f].point(k), out.point(k)) << "form " << f << " lane " << k;
+            // alone, padded with copies of itself: the same bits
+            SupportPointLanes one;
+            one.set(0, *s[k], R[k], d[k]);
+            evaluateSupportPoints(one, 1);
+            ASSERT_EQ(one.point(0), out.point(k)) << "lane " << k << " of " << n;
+        }
+    }
+}
+
+TEST(SupportPointLanes, NoLaneRaisesAFloatingPointException) {
+    // as the narrow phase's lanes: demFoam runs with OpenFOAM's traps on
+    const Superquadric shapes[] = {Superquadric::uniform(0.002, 0.0002, 0.002, 10.0),
+                                   Superquadric::uniform(0.002, 0.002, 1e-5, 2.5),
+                                   Superquadric::uniform(0.002, 0.002, 0.002, 2.0)};
+    const Vec3 dirs[] = {Vec3::UnitX(), -Vec3::UnitZ(), Vec3(1e-200, 1, 0).normalized(),
+                         Vec3(1, 1e-160, 1e-170).normalized(), Vec3(0.6, 0.8, 0.0)};
+    SupportPointLanes L;
+    std::size_t k = 0;
+    for (const Superquadric& s : shapes)
+        for (const Vec3& d : dirs)
+            L.set(k++, s, Mat3::Identity(), d);
+    std::feclearexcept(FE_ALL_EXCEPT);
+    evaluateSupportPoints(L, k);
+    EXPECT_FALSE(std::fetestexcept(FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW));
+    for (std::size_t l = 0; l < k; ++l)
+        EXPECT_TRUE(std::isfinite(L.h[l]) && L.point(l).allFinite()) << "lane " << l;
+}
+
+TEST(FlatTouchBatch, BatchedTouchesAreTheOneAtATimeTouchesBitForBit) {
+    // a box corner with blocks, ellipsoids, two-exponent rods (no lanes) and spheres pressed
+    // into its faces: the touches found a batch at a time are those of touchesOf, bit for bit
+    std::mt19937_64 rng(8);
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    const Superquadric kinds[] = {Superquadric::uniform(0.002, 0.0014, 0.001, 4.0),
+                                  Superquadric::uniform(0.002, 0.0015, 0.001, 2.0),
+                                  Superquadric{Vec3(0.002, 0.001, 0.001), 6.0, 2.0}};
+    ParticleStore p;
+    for (int k = 0; k < 60; ++k) {
+        // within 3 mm of the low corner of the box: touching one, two or three faces, or none
+        const Vec3 x(0.0005 + 0.003 * u01(rng), 0.0005 + 0.003 * u01(rng),
+                     0.0005 + 0.003 * u01(rng));
+        if (k % 5 == 4)
+            p.addSphere(static_cast<ParticleId>(k), 0, 0.0015, 2500.0, x);
+        else
+            p.addSuperquadric(static_cast<ParticleId>(k), 0, kinds[k % 3], 2500.0, x,
+                              Quat(randomRotation(rng)));
+    }
+    const BoxWall box("box", 0, Vec3::Zero(), Vec3(0.1, 0.1, 0.1));
+    FlatTouchBatch batch;
+    std::size_t touches = 0, checked = 0;
+    auto check = [&] {
+        batch.evaluate(p);
+        for (std::size_t q = 0; q < batch.items(); ++q) {
+            WallTouch alone[Wall::kMaxTouches];
+            const int n = box.touchesOf(p, batch.tag(q), alone, 0.0);
+            ASSERT_EQ(n, batch.count(q)) << "particle " << batch.tag(q);
+            for (int t = 0; t < n; ++t) {
+                const WallTouch& b = batch.touches(q)[t];
+                ASSERT_EQ(b.element, alone[t].element);
+                ASSERT_EQ(b.overlap, alone[t].overlap);
+                ASSERT_EQ(b.point, alone[t].point);
+                ASSERT_EQ(b.normal, alone[t].normal);
+                EXPECT_GT(b.overlap, 0.0);
+            }
+            touches += static_cast<std::size_t>(n);
+            ++checked;
+        }
+        batch.clear();
+    };
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        FlatFace faces[Wall::kMaxTouches];
+        const int nf = box.flatFacesOf(p, i, faces, 0.0);
+        ASSERT_GE(nf, 0);
+        if (nf == 0) continue;
+        if (!batch.fits(nf)) check();
+        batch.add(p, i, faces, nf, static_cast<std::uint32_t>(i));
+    }
+    check();
+    EXPECT_GT(checked, 30u);
+    EXPECT_GT(touches, checked); // corners: several faces per particle
 }

@@ -34,6 +34,63 @@ DEM_ALWAYS_INLINE void tangentLanes(SupportLanes& L, std::size_t n) {
     }
 }
 
+/// One lane's one-exponent superquadric (half-axes A, exponent nExp) along the body-frame unit
+/// direction db, as SupportFunction.cpp's oneExponentSupportForm but without branches: the
+/// support value h, the support point pb (body frame) and the curvature's parts, the Hessian
+/// being kh (diag(D) - pb pb^T). Shared by the narrow phase's lanes and the flat walls' (what a
+/// caller does not use, the compiler drops).
+DEM_ALWAYS_INLINE void oneExponentLane(const double A[3], double nExp, const double db[3],
+                                       double& h, double pb[3], double D[3], double& kh) {
+    constexpr double cap = kFlatCurvatureRatio;
+    // the dual exponent q = n / (n - 1) and 1 / q, divided here in vector lanes
+    const double q = nExp / (nExp - 1.0), invQ = (nExp - 1.0) / nExp;
+    double z[3], w[3];
+    for (int a = 0; a < 3; ++a)
+        z[a] = A[a] * db[a], w[a] = std::abs(z[a]);
+    // h = || w ||_q = top (1 + r1^q + r2^q)^(1/q), r = the two others over the largest
+    // (top): two powers and one for the sum. Sorted without branches: lo <= mid <= top
+    const double top = std::max(w[0], std::max(w[1], w[2]));
+    const double lo = std::min(w[0], std::min(w[1], w[2]));
+    const double mid = (w[0] + w[1] + w[2] - top) - lo;
+    const bool any = top > 0.0;
+    const double invTop = 1.0 / (any ? top : 1.0);
+    // a ratio below 1e-150 counts as zero (its power would be below the smallest normal
+    // number); at or below it the power is not taken (no log of zero)
+    const double rMid = mid * invTop, rLo = lo * invTop;
+    const double pMid = rMid > 1e-150 ? exp2Lanes(q * log2Lanes(rMid)) : 0.0;
+    const double pLo = rLo > 1e-150 ? exp2Lanes(q * log2Lanes(rLo)) : 0.0;
+    const double sum = 1.0 + pMid + pLo;
+    const double invSum = 1.0 / sum;
+    const double hq = top * exp2Lanes(log2Lanes(sum) * invQ);
+    // each component's power back in its place: (w/top)^q = 1 for the largest (the first
+    // of equal ones takes it; ties give equal powers anyway)
+    double P[3], invW[3];
+    for (int a = 0; a < 3; ++a) {
+        P[a] = w[a] == top ? 1.0 : w[a] == lo ? pLo : pMid;
+        invW[a] = 1.0 / (w[a] > 0.0 ? w[a] : 1.0);
+    }
+    const double kq = hq * invSum;
+    // q = 2 (ellipsoids and spheres) needs no powers
+    const bool q2 = q == 2.0;
+    const double h2 = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+    const double invH2 = 1.0 / (h2 > 0.0 ? h2 : 1.0);
+    h = q2 ? h2 : any ? hq : 0.0;
+    double g[3], t[3];
+    for (int a = 0; a < 3; ++a) {
+        // (w/h)^(q-1); zero where P is (kq and invW are finite), and everywhere when w = 0
+        // (then hq and kq are): no select needed, which keeps the loop free of branches
+        const double gq = P[a] * kq * invW[a];
+        const double tq = P[a] > 0.0 ? std::min(gq * hq * invW[a], cap) : cap;
+        g[a] = q2 ? w[a] * invH2 : gq;
+        t[a] = q2 ? 1.0 : any ? tq : cap;
+    }
+    kh = h > 0.0 ? (q - 1.0) / (h > 0.0 ? h : 1.0) : 0.0;
+    for (int a = 0; a < 3; ++a) {
+        pb[a] = (z[a] < 0.0 ? -A[a] : A[a]) * g[a];
+        D[a] = A[a] * A[a] * t[a];
+    }
+}
+
 /// One body of every lane, along s u (s = 1 for i, -1 for j): its support value into `value`,
 /// its support point into L.p[side], its curvature on the tangents into c11, c12, c22
 /// (SupportFunction.cpp's oneExponentSupportForm, then ShapeContact.cpp's addSupport).
@@ -42,7 +99,6 @@ DEM_ALWAYS_INLINE void bodyLanes(SupportLanes& L, std::size_t n, double* value, 
                                  double* c12, double* c22, double* outer) {
     const SupportLanes::Body& b = L.body[side];
     constexpr double s = side == 0 ? 1.0 : -1.0;
-    constexpr double cap = kFlatCurvatureRatio;
     // lanes are independent (no alias check)
 #pragma GCC ivdep
     for (std::size_t k = 0; k < n; ++k) {
@@ -60,54 +116,13 @@ DEM_ALWAYS_INLINE void bodyLanes(SupportLanes& L, std::size_t n, double* value, 
             a2[a] = R[a] * t2[0] + R[3 + a] * t2[1] + R[6 + a] * t2[2];
         }
         const double A[3] = {b.ax[0][k], b.ax[1][k], b.ax[2][k]};
-        // the dual exponent q = n / (n - 1) and 1 / q, divided here in vector lanes
-        const double q = b.n[k] / (b.n[k] - 1.0), invQ = (b.n[k] - 1.0) / b.n[k];
-        double z[3], w[3];
+        double h, pb[3], D[3], kh;
+        oneExponentLane(A, b.n[k], db, h, pb, D, kh);
+        double w[3];
         for (int a = 0; a < 3; ++a)
-            z[a] = A[a] * db[a], w[a] = std::abs(z[a]);
-        // h = || w ||_q = top (1 + r1^q + r2^q)^(1/q), r = the two others over the largest
-        // (top): two powers and one for the sum. Sorted without branches: lo <= mid <= top
-        const double top = std::max(w[0], std::max(w[1], w[2]));
-        const double lo = std::min(w[0], std::min(w[1], w[2]));
-        const double mid = (w[0] + w[1] + w[2] - top) - lo;
-        const bool any = top > 0.0;
-        const double invTop = 1.0 / (any ? top : 1.0);
-        // a ratio below 1e-150 counts as zero (its power would be below the smallest normal
-        // number); at or below it the power is not taken (no log of zero)
-        const double rMid = mid * invTop, rLo = lo * invTop;
-        const double pMid = rMid > 1e-150 ? exp2Lanes(q * log2Lanes(rMid)) : 0.0;
-        const double pLo = rLo > 1e-150 ? exp2Lanes(q * log2Lanes(rLo)) : 0.0;
-        const double sum = 1.0 + pMid + pLo;
-        const double invSum = 1.0 / sum;
-        const double hq = top * exp2Lanes(log2Lanes(sum) * invQ);
-        // each component's power back in its place: (w/top)^q = 1 for the largest (the first
-        // of equal ones takes it; ties give equal powers anyway)
-        double P[3], invW[3];
-        for (int a = 0; a < 3; ++a) {
-            P[a] = w[a] == top ? 1.0 : w[a] == lo ? pLo : pMid;
-            invW[a] = 1.0 / (w[a] > 0.0 ? w[a] : 1.0);
-        }
-        const double kq = hq * invSum;
-        // q = 2 (ellipsoids and spheres) needs no powers
-        const bool q2 = q == 2.0;
-        const double h2 = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
-        const double invH2 = 1.0 / (h2 > 0.0 ? h2 : 1.0);
-        const double h = q2 ? h2 : any ? hq : 0.0;
-        double g[3], t[3];
-        for (int a = 0; a < 3; ++a) {
-            const double gq = P[a] > 0.0 ? P[a] * kq * invW[a] : 0.0; // (w/h)^(q-1)
-            const double tq = P[a] > 0.0 ? std::min(gq * hq * invW[a], cap) : cap;
-            g[a] = q2 ? w[a] * invH2 : any ? gq : 0.0;
-            t[a] = q2 ? 1.0 : any ? tq : cap;
-        }
-        const double kh = h > 0.0 ? (q - 1.0) / (h > 0.0 ? h : 1.0) : 0.0;
+            w[a] = std::abs(A[a] * db[a]);
         // the support point back in the world, and the curvature k (diag(D) - p p^T) on the
         // tangents (p.a taken on the world point along t)
-        double pb[3], D[3];
-        for (int a = 0; a < 3; ++a) {
-            pb[a] = (z[a] < 0.0 ? -A[a] : A[a]) * g[a];
-            D[a] = A[a] * A[a] * t[a];
-        }
         double p[3];
         for (int r = 0; r < 3; ++r)
             p[r] = R[3 * r] * pb[0] + R[3 * r + 1] * pb[1] + R[3 * r + 2] * pb[2];
@@ -208,8 +223,33 @@ DEM_ALWAYS_INLINE void evaluateBody(SupportLanes& L, std::size_t n) {
     firstStepLanes(L, n);
 }
 
+/// Each lane's support point along its direction, back in the world frame.
+DEM_ALWAYS_INLINE void pointLanes(SupportPointLanes& L, std::size_t n) {
+    // lanes are independent (no alias check)
+#pragma GCC ivdep
+    for (std::size_t k = 0; k < n; ++k) {
+        const double dir[3] = {L.d[0][k], L.d[1][k], L.d[2][k]};
+        double R[9];
+        for (int r = 0; r < 9; ++r)
+            R[r] = L.R[r][k];
+        double db[3];
+        for (int a = 0; a < 3; ++a)
+            db[a] = R[a] * dir[0] + R[3 + a] * dir[1] + R[6 + a] * dir[2];
+        const double A[3] = {L.ax[0][k], L.ax[1][k], L.ax[2][k]};
+        double h, pb[3], D[3], kh;
+        oneExponentLane(A, L.n[k], db, h, pb, D, kh);
+        L.h[k] = h;
+        for (int r = 0; r < 3; ++r)
+            L.p[r][k] = R[3 * r] * pb[0] + R[3 * r + 1] * pb[1] + R[3 * r + 2] * pb[2];
+    }
+}
+
 void evaluateGeneric(SupportLanes& L, std::size_t n) {
     evaluateBody(L, n);
+}
+
+void pointsGeneric(SupportPointLanes& L, std::size_t n) {
+    pointLanes(L, n);
 }
 
 #if defined(__x86_64__) && defined(__GNUC__)
@@ -220,6 +260,15 @@ __attribute__((target("avx2"))) void evaluateAvx2(SupportLanes& L, std::size_t n
 __attribute__((target("avx512f,avx512vl,avx512dq"))) void evaluateAvx512(SupportLanes& L,
                                                                          std::size_t n) {
     evaluateBody(L, n);
+}
+
+__attribute__((target("avx2"))) void pointsAvx2(SupportPointLanes& L, std::size_t n) {
+    pointLanes(L, n);
+}
+
+__attribute__((target("avx512f,avx512vl,avx512dq"))) void pointsAvx512(SupportPointLanes& L,
+                                                                       std::size_t n) {
+    pointLanes(L, n);
 }
 
 #endif
@@ -240,13 +289,40 @@ void copyInputs(SupportLanes& L, std::size_t k) {
     }
 }
 
+/// How many lanes a batch of n runs: whole vectors only, so that even one evaluation runs
+/// vector code, not the slow scalar remainder. Up to 4 lanes take AVX2 (AVX-512's loop leaves
+/// such a remainder to scalar code), more take 8-lane vectors.
+std::size_t paddedLanes(std::size_t n) {
+    return n <= 4 ? 4 : std::min(W, (n + 7) & ~std::size_t(7));
+}
+
 } // namespace
 
+void evaluateSupportPoints(SupportPointLanes& L, std::size_t n) {
+    const std::size_t m = paddedLanes(n);
+    for (std::size_t k = n; k < m; ++k) { // padded with copies of lane 0
+        for (int r = 0; r < 9; ++r)
+            L.R[r][k] = L.R[r][0];
+        for (int a = 0; a < 3; ++a)
+            L.ax[a][k] = L.ax[a][0], L.d[a][k] = L.d[a][0];
+        L.n[k] = L.n[0];
+    }
+#if defined(__x86_64__) && defined(__GNUC__)
+    switch (batchIsa()) {
+    case BatchIsa::avx512:
+        return m == 4 ? pointsAvx2(L, m) : pointsAvx512(L, m);
+    case BatchIsa::avx2:
+        return pointsAvx2(L, m);
+    default:
+        break;
+    }
+#endif
+    pointsGeneric(L, m);
+}
+
 void evaluateSupportLanes(SupportLanes& L, std::size_t n) {
-    // whole vectors only: a short batch is padded with copies of its first lane, so that even
-    // one evaluation runs vector code, not the slow scalar remainder. Up to 4 lanes take AVX2
-    // (AVX-512's loop leaves such a remainder to scalar code), more take 8-lane vectors.
-    const std::size_t m = n <= 4 ? 4 : std::min(W, (n + 7) & ~std::size_t(7));
+    // a short batch is padded with copies of its first lane (paddedLanes)
+    const std::size_t m = paddedLanes(n);
     for (std::size_t k = n; k < m; ++k)
         copyInputs(L, k);
 #if defined(__x86_64__) && defined(__GNUC__)

@@ -67,9 +67,14 @@ struct alignas(64) SupportLanes {
     double pEnd[2][3][kLanes]; ///< and the support points slid along
 };
 
+/// Whether a superquadric can take a lane (one exponent, n1 = n2).
+inline bool laneable(const Superquadric& s) {
+    return s.n1 == s.n2;
+}
+
 /// Whether body b can take a lane (a sphere or a one-exponent superquadric).
 inline bool laneable(const ContactBody& b) {
-    return !b.shape || b.shape->n1 == b.shape->n2;
+    return !b.shape || laneable(*b.shape);
 }
 
 /// Puts body b (side 0: i, 1: j) into lane k.
@@ -96,6 +101,33 @@ inline void setLaneBody(SupportLanes& lanes, int side, std::size_t k, const Cont
         L.bound[k] = b.radius;
     }
 }
+
+/// Support points of one-exponent superquadrics (n1 = n2), each along its own direction, one
+/// per lane: what a flat wall needs of a body (walls/Wall.hpp). Same arithmetic as the narrow
+/// phase's lanes, so the same bits in every instruction set and for any number of lanes.
+struct alignas(64) SupportPointLanes {
+    static constexpr std::size_t kLanes = kShapeBatch;
+    double R[9][kLanes];  ///< body-to-world rotation, row-major
+    double ax[3][kLanes]; ///< half-axes a, b, c
+    double n[kLanes];     ///< the exponent
+    double d[3][kLanes];  ///< unit direction, world frame
+    double p[3][kLanes];  ///< result: the support point relative to the centre, world frame
+    double h[kLanes];     ///< result: the support function (how far the body reaches along d)
+
+    /// Puts the body (shape, rotation) and the direction d into lane k.
+    void set(std::size_t k, const Superquadric& s, const Mat3& rotation, const Vec3& dir) {
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c)
+                R[3 * r + c][k] = rotation(r, c);
+        for (int a = 0; a < 3; ++a)
+            ax[a][k] = s.halfAxes[a], d[a][k] = dir[a];
+        n[k] = s.n1;
+    }
+    Vec3 point(std::size_t k) const { return {p[0][k], p[1][k], p[2][k]}; }
+};
+
+/// Evaluates lanes [0, n), 0 < n <= kLanes (padded as evaluateSupportLanes).
+void evaluateSupportPoints(SupportPointLanes& lanes, std::size_t n);
 
 /// Evaluates lanes [0, n), 0 < n <= kLanes. Lanes from n up to the next multiple of 4 are
 /// overwritten with copies of lane 0 and evaluated too (whole vectors only).

@@ -1,5 +1,7 @@
 #include "sim/Simulation.hpp"
 
+#include "walls/FlatTouchBatch.hpp"
+
 #include "core/Error.hpp"
 #include "core/Rotation.hpp"
 #include "particles/RigidRotation.hpp"
@@ -458,66 +460,93 @@ void Simulation::wallContacts() {
         tl.wallForce.assign(nw, Vec3::Zero());
         tl.wallTorque.assign(nw, Vec3::Zero());
         tl.wallSamples.clear();
+        // the loads of candidate wc from its touches (in candidate order: the sums do not
+        // depend on how the touches were found)
+        auto settle = [&](WallCandidate& wc, const WallTouch* touch, int nt) {
+            const std::size_t i = wc.particle;
+            const auto w = static_cast<std::size_t>(wc.wall);
+            const Wall& wall = *walls[w];
+            if (nt == 0) {
+                // most candidates touch nothing (they are within the skin): forget the
+                // touches that ended, without building and copying a fresh set
+                bool any = false;
+                for (const WallTouchHistory& h : wc.touch)
+                    any = any || h.element >= 0;
+                if (any) wc.touch = {};
+                return;
+            }
+            std::array<WallTouchHistory, Wall::kMaxTouches> next{};
+            const std::array<int, Wall::kMaxTouches> from = matchTouches(wall, touch, nt, wc);
+            for (int k = 0; k < nt; ++k) {
+                const WallTouch& t = touch[k];
+                ContactGeometry g;
+                g.normal = t.normal;
+                g.overlap = t.overlap;
+                const Vec3& point = t.point;
+                const Vec3 armI = point - p.x[i];
+                g.vRel = p.v[i] + p.omega[i].cross(armI) - wall.surfaceVelocity(point);
+                g.omegaRel = p.omega[i] - wall.angularVelocity();
+                g.effRadius = t.effRadius;
+                g.effMass = p.mass[i];
+
+                // the history of this touch from the last step, or a fresh one
+                next[k].element = t.element;
+                next[k].normal = t.normal;
+                if (from[k] >= 0) next[k].history = wc.touch[from[k]].history;
+                const ContactLaw* law = laws[lawIndex[p.type[i] * nm + wall.material()]].get();
+                const ContactForce f = law->evaluate(g, next[k].history, dt);
+
+                p.force[i] += f.force;
+                p.torque[i] += armI.cross(f.force) + f.rollingTorque;
+                tl.wallForce[w] -= f.force;
+                tl.wallTorque[w] -= (point - wall.torqueCentre()).cross(f.force) + f.rollingTorque;
+
+                if (recordWallSamples)
+                    tl.wallSamples.push_back(
+                        {static_cast<std::int32_t>(w), t.facet >= 0 ? t.facet : t.element,
+                         static_cast<std::uint32_t>(i), armI, t.normal, -f.force, 0.0, 0.0,
+                         f.normalDamping, f.tangentialDamping + f.friction, f.slipDissipation});
+                ++tl.counter.stats.wallContacts;
+                tl.counter.count(t.overlap / (2.0 * p.equivalentRadius(i)), f);
+                if (trackEnergy)
+                    tl.counter.book(f, {static_cast<std::uint32_t>(i),
+                                        -1 - static_cast<std::int32_t>(w), armI, Vec3::Zero(),
+                                        f.force, f.normalDamping, f.tangentialDamping, f.friction,
+                                        f.rollingTorque});
+            }
+            wc.touch = next; // touches that ended are forgotten
+        };
+        // Flat faces are queued and their touches found a batch at a time (the support points
+        // of superquadrics in vector lanes); a candidate of another wall kind first empties the
+        // queue, so that every load is still added in candidate order.
+        FlatTouchBatch batch;
+        auto flush = [&] {
+            if (batch.items() == 0) return;
+            batch.evaluate(p);
+            for (std::size_t q = 0; q < batch.items(); ++q)
+                settle(cand[batch.tag(q)], batch.touches(q), batch.count(q));
+            batch.clear();
+        };
         WallTouch touch[Wall::kMaxTouches];
+        FlatFace faces[Wall::kMaxTouches];
 #pragma omp for schedule(static)
         for (std::size_t r = 0; r < nRows; ++r)
             for (std::uint32_t c = rows[r]; c < rows[r + 1]; ++c) {
                 WallCandidate& wc = cand[c];
                 const std::size_t i = wc.particle;
-                const auto w = static_cast<std::size_t>(wc.wall);
-                const Wall& wall = *walls[w];
-                const int nt = wall.touchesOf(p, i, touch);
-                if (nt == 0) {
-                    // most candidates touch nothing (they are within the skin): forget the
-                    // touches that ended, without building and copying a fresh set
-                    bool any = false;
-                    for (const WallTouchHistory& h : wc.touch)
-                        any = any || h.element >= 0;
-                    if (any) wc.touch = {};
-                    continue;
+                const Wall& wall = *walls[static_cast<std::size_t>(wc.wall)];
+                const int nf = wall.flatFacesOf(p, i, faces);
+                if (nf < 0) {
+                    flush();
+                    settle(wc, touch, wall.touchesOf(p, i, touch));
+                } else if (nf == 0) {
+                    settle(wc, touch, 0); // loads nothing: needs no place in the order
+                } else {
+                    if (!batch.fits(nf)) flush();
+                    batch.add(p, i, faces, nf, c);
                 }
-                std::array<WallTouchHistory, Wall::kMaxTouches> next{};
-                const std::array<int, Wall::kMaxTouches> from = matchTouches(wall, touch, nt, wc);
-                for (int k = 0; k < nt; ++k) {
-                    const WallTouch& t = touch[k];
-                    ContactGeometry g;
-                    g.normal = t.normal;
-                    g.overlap = t.overlap;
-                    const Vec3& point = t.point;
-                    const Vec3 armI = point - p.x[i];
-                    g.vRel = p.v[i] + p.omega[i].cross(armI) - wall.surfaceVelocity(point);
-                    g.omegaRel = p.omega[i] - wall.angularVelocity();
-                    g.effRadius = t.effRadius;
-                    g.effMass = p.mass[i];
-
-                    // the history of this touch from the last step, or a fresh one
-                    next[k].element = t.element;
-                    next[k].normal = t.normal;
-                    if (from[k] >= 0) next[k].history = wc.touch[from[k]].history;
-                    const ContactLaw* law = laws[lawIndex[p.type[i] * nm + wall.material()]].get();
-                    const ContactForce f = law->evaluate(g, next[k].history, dt);
-
-                    p.force[i] += f.force;
-                    p.torque[i] += armI.cross(f.force) + f.rollingTorque;
-                    tl.wallForce[w] -= f.force;
-                    tl.wallTorque[w] -=
-                        (point - wall.torqueCentre()).cross(f.force) + f.rollingTorque;
-
-                    if (recordWallSamples)
-                        tl.wallSamples.push_back(
-                            {static_cast<std::int32_t>(w), t.facet >= 0 ? t.facet : t.element,
-                             static_cast<std::uint32_t>(i), armI, t.normal, -f.force, 0.0, 0.0,
-                             f.normalDamping, f.tangentialDamping + f.friction, f.slipDissipation});
-                    ++tl.counter.stats.wallContacts;
-                    tl.counter.count(t.overlap / (2.0 * p.equivalentRadius(i)), f);
-                    if (trackEnergy)
-                        tl.counter.book(f, {static_cast<std::uint32_t>(i),
-                                            -1 - static_cast<std::int32_t>(w), armI, Vec3::Zero(),
-                                            f.force, f.normalDamping, f.tangentialDamping,
-                                            f.friction, f.rollingTorque});
-                }
-                wc.touch = next; // touches that ended are forgotten
             }
+        flush();
     }
     wallSamples_.clear();
     if (recordWallSamples)

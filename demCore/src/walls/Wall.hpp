@@ -26,6 +26,13 @@ struct WallTouch {
     std::int32_t facet = -1;
 };
 
+/// A flat face of a wall: the plane through `origin` with the unit `normal` (into the particles)
+/// and which element of the wall it is.
+struct FlatFace {
+    Vec3 origin, normal;
+    std::int32_t element = 0;
+};
+
 /// The point of particle i farthest along -n (the deepest into a wall whose normal n points
 /// into the particle): x - r n for a sphere, the support point of a superquadric. A candidate
 /// search (margin > 0) judges every shape by its bounding sphere: a body may turn a corner
@@ -76,6 +83,16 @@ class Wall {
     virtual int touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out,
                           double margin = 0.0) const = 0;
 
+    /// For walls made of flat faces alone (planes, boxes): writes the faces particle i can
+    /// touch now into out[0..n) (n <= kMaxTouches), after the tests that need no support point,
+    /// and returns n; its touches are then flatTouches (FlatTouchBatch.hpp) of those faces,
+    /// which the driver finds for many particles at once. -1: the wall has other elements, its
+    /// touches come from touchesOf alone. Margin as for touchesOf.
+    virtual int flatFacesOf(const ParticleStore& /*p*/, std::size_t /*i*/, FlatFace* /*out*/,
+                            double /*margin*/ = 0.0) const {
+        return -1;
+    }
+
     /// Velocity of the wall surface at world point x (at the wall's time).
     Vec3 surfaceVelocity(const Vec3& x) const { return motion_.velocityAt(x, time_); }
     /// The wall's angular velocity now.
@@ -105,6 +122,8 @@ class PlaneWall final : public Wall {
     bool shapeMoves() const override;
     int touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out,
                   double margin) const override;
+    int flatFacesOf(const ParticleStore& p, std::size_t i, FlatFace* out,
+                    double margin) const override;
 
   private:
     void moved(double t) override;
@@ -119,6 +138,8 @@ class BoxWall final : public Wall {
     std::string kind() const override { return "box"; }
     int touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out,
                   double margin) const override;
+    int flatFacesOf(const ParticleStore& p, std::size_t i, FlatFace* out,
+                    double margin) const override;
 
   private:
     Vec3 lo_, hi_;

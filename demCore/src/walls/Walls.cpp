@@ -1,5 +1,7 @@
 #include "walls/Wall.hpp"
 
+#include "walls/FlatTouchBatch.hpp"
+
 #include "core/Error.hpp"
 
 #include <cmath>
@@ -26,11 +28,11 @@ bool PlaneWall::shapeMoves() const {
 
 namespace {
 
-/// The touch of particle i with a flat face through point o with normal n (into the particle),
-/// if its gap is below margin. Centres behind the face by more than their radius are not
-/// touching (they passed through it, or are on the other side of a box).
-bool flatTouch(const ParticleStore& p, std::size_t i, const Vec3& o, const Vec3& n,
-               std::int32_t element, double margin, WallTouch& out) {
+/// Whether particle i can reach the flat face through o with normal n (into the particle)
+/// within margin. Centres behind the face by more than their radius are not touching (they
+/// passed through it, or are on the other side of a box).
+bool faceInReach(const ParticleStore& p, std::size_t i, const Vec3& o, const Vec3& n,
+                 double margin) {
     const double dc = (p.x[i] - o).dot(n);
     if (dc > p.radius[i] + margin || dc < -p.radius[i] - margin) return false;
     if (!p.isSphere(i) && margin == 0.0) {
@@ -39,19 +41,22 @@ bool flatTouch(const ParticleStore& p, std::size_t i, const Vec3& o, const Vec3&
         const Superquadric& s = p.shapes[static_cast<std::size_t>(p.shape[i])].geometry;
         if (dc >= boxSupport(s, p.q[i].conjugate() * n)) return false;
     }
-    const Vec3 deep = deepestPoint(p, i, n, margin);
-    const double overlap = -(deep - o).dot(n);
-    if (!(overlap > -margin)) return false;
-    out = {static_cast<std::uint32_t>(i), element, n, overlap, p.equivalentRadius(i),
-           deep + 0.5 * overlap * n};
     return true;
 }
 
 } // namespace
 
+int PlaneWall::flatFacesOf(const ParticleStore& p, std::size_t i, FlatFace* out,
+                           double margin) const {
+    if (!faceInReach(p, i, p_, n_, margin)) return 0;
+    out[0] = {p_, n_, 0};
+    return 1;
+}
+
 int PlaneWall::touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out,
                          double margin) const {
-    return flatTouch(p, i, p_, n_, 0, margin, out[0]) ? 1 : 0;
+    FlatFace faces[kMaxTouches];
+    return flatTouches(p, i, faces, flatFacesOf(p, i, faces, margin), out, margin);
 }
 
 BoxWall::BoxWall(std::string name, int material, Vec3 lo, Vec3 hi)
@@ -60,7 +65,8 @@ BoxWall::BoxWall(std::string name, int material, Vec3 lo, Vec3 hi)
         throw CaseError("box wall '" + name_ + "': max must exceed min in every direction");
 }
 
-int BoxWall::touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out, double margin) const {
+int BoxWall::flatFacesOf(const ParticleStore& p, std::size_t i, FlatFace* out,
+                         double margin) const {
     // at most one face per axis, the nearer: a particle smaller than the box touches three
     // faces at a corner
     int n = 0;
@@ -68,9 +74,15 @@ int BoxWall::touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out, do
         const bool low = p.x[i][a] - lo_[a] <= hi_[a] - p.x[i][a];
         Vec3 normal = Vec3::Zero();
         normal[a] = low ? 1.0 : -1.0;
-        if (flatTouch(p, i, low ? lo_ : hi_, normal, 2 * a + (low ? 0 : 1), margin, out[n])) ++n;
+        const Vec3& o = low ? lo_ : hi_;
+        if (faceInReach(p, i, o, normal, margin)) out[n++] = {o, normal, 2 * a + (low ? 0 : 1)};
     }
     return n;
+}
+
+int BoxWall::touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out, double margin) const {
+    FlatFace faces[kMaxTouches];
+    return flatTouches(p, i, faces, flatFacesOf(p, i, faces, margin), out, margin);
 }
 
 CylinderWall::CylinderWall(std::string name, int material, Motion m, Vec3 base, Vec3 axis,
@@ -115,8 +127,10 @@ int CylinderWall::touchesOf(const ParticleStore& p, std::size_t i, WallTouch* ou
     }
     if (capped_) {
         const bool low = s <= length_ - s;
-        const Vec3 o = low ? base_ : Vec3(base_ + length_ * axis_);
-        if (flatTouch(p, i, o, low ? axis_ : Vec3(-axis_), low ? 1 : 2, margin, out[n])) ++n;
+        const FlatFace cap{low ? base_ : Vec3(base_ + length_ * axis_), low ? axis_ : Vec3(-axis_),
+                           low ? 1 : 2};
+        if (faceInReach(p, i, cap.origin, cap.normal, margin))
+            n += flatTouches(p, i, &cap, 1, out + n, margin);
     }
     return n;
 }

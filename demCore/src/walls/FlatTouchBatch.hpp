@@ -1,0 +1,63 @@
+// The touches of many particles with flat faces (planes, box faces, end caps), found together.
+//
+// A particle touches a flat face where its support point along -n (the face's normal n points
+// into it) lies behind the face. For a sphere that point is x - r n; a superquadric's needs
+// three powers (shapes/SupportFunction.hpp), which for a bed on a floor or against the sides of
+// a box is most of the walls' cost. Here the faces of several particles are queued and their
+// support points evaluated together in vector lanes (contact/SupportLanes.hpp), in the same
+// arithmetic whether a face comes alone or in a full batch: a touch does not depend on which
+// others shared its batch, nor on the instruction set. Two-exponent shapes (not laneable) take
+// the scalar support point.
+#pragma once
+
+#include "contact/SupportLanes.hpp"
+#include "walls/Wall.hpp"
+
+#include <cstdint>
+
+namespace dem {
+
+class FlatTouchBatch {
+  public:
+    /// most faces a batch holds
+    static constexpr std::size_t kFaces = SupportPointLanes::kLanes;
+
+    /// Whether nf more faces fit.
+    bool fits(int nf) const { return nFaces_ + static_cast<std::size_t>(nf) <= kFaces; }
+    std::size_t items() const { return nItems_; }
+
+    /// Queues the faces [faces, faces + nf) of particle i (0 < nf <= Wall::kMaxTouches, and
+    /// fits(nf)) as one item; tag is the caller's name for it.
+    void add(const ParticleStore& p, std::size_t i, const FlatFace* faces, int nf,
+             std::uint32_t tag);
+
+    /// Finds the touches of every item queued.
+    void evaluate(const ParticleStore& p);
+
+    /// Item q's tag, and its touches (after evaluate): the faces its particle reaches, in the
+    /// order they were given.
+    std::uint32_t tag(std::size_t q) const { return tag_[q]; }
+    const WallTouch* touches(std::size_t q) const { return touch_ + first_[q]; }
+    int count(std::size_t q) const { return count_[q]; }
+
+    /// Empties the batch.
+    void clear() { nItems_ = nFaces_ = nLanes_ = 0; }
+
+  private:
+    SupportPointLanes lanes_;
+    FlatFace face_[kFaces];
+    std::int32_t lane_[kFaces]; ///< the face's lane, or -1: without lanes
+    std::uint32_t particle_[kFaces], tag_[kFaces];
+    std::size_t first_[kFaces + 1] = {0}; ///< item q's faces and touches: [first_[q], first_[q+1])
+    int count_[kFaces];
+    WallTouch touch_[kFaces];
+    std::size_t nItems_ = 0, nFaces_ = 0, nLanes_ = 0;
+};
+
+/// The touches of particle i with the faces [faces, faces + nf) (at most Wall::kMaxTouches), as
+/// FlatTouchBatch finds them; with margin > 0 every body is judged by its bounding sphere (the
+/// candidate search, Wall::touchesOf). Returns how many were written into out.
+int flatTouches(const ParticleStore& p, std::size_t i, const FlatFace* faces, int nf,
+                WallTouch* out, double margin = 0.0);
+
+} // namespace dem
