@@ -453,6 +453,10 @@ void Simulation::wallContacts() {
     const std::vector<std::uint32_t>& rows = wallList_.rows();
     std::vector<WallCandidate>& cand = wallList_.candidates();
     const std::size_t nRows = rows.empty() ? 0 : rows.size() - 1;
+    // each wall's motion now, once for all its contacts
+    wallMotion_.resize(nw);
+    for (std::size_t w = 0; w < nw; ++w)
+        wallMotion_[w] = walls[w]->surfaceMotion();
 
 #pragma omp parallel num_threads(nThreads)
     {
@@ -462,10 +466,12 @@ void Simulation::wallContacts() {
         tl.wallSamples.clear();
         // the loads of candidate wc from its touches (in candidate order: the sums do not
         // depend on how the touches were found)
-        auto settle = [&](WallCandidate& wc, const WallTouch* touch, int nt) {
+        auto settle = [&](WallCandidate & wc, const WallTouch* touch, int nt)
+            __attribute__((always_inline)) {
             const std::size_t i = wc.particle;
             const auto w = static_cast<std::size_t>(wc.wall);
             const Wall& wall = *walls[w];
+            const Wall::SurfaceMotion& motion = wallMotion_[w];
             if (nt == 0) {
                 // most candidates touch nothing (they are within the skin): forget the
                 // touches that ended, without building and copying a fresh set
@@ -484,8 +490,8 @@ void Simulation::wallContacts() {
                 g.overlap = t.overlap;
                 const Vec3& point = t.point;
                 const Vec3 armI = point - p.x[i];
-                g.vRel = p.v[i] + p.omega[i].cross(armI) - wall.surfaceVelocity(point);
-                g.omegaRel = p.omega[i] - wall.angularVelocity();
+                g.vRel = p.v[i] + p.omega[i].cross(armI) - motion.velocityAt(point);
+                g.omegaRel = p.omega[i] - motion.omega;
                 g.effRadius = t.effRadius;
                 g.effMass = p.mass[i];
 
@@ -499,7 +505,7 @@ void Simulation::wallContacts() {
                 p.force[i] += f.force;
                 p.torque[i] += armI.cross(f.force) + f.rollingTorque;
                 tl.wallForce[w] -= f.force;
-                tl.wallTorque[w] -= (point - wall.torqueCentre()).cross(f.force) + f.rollingTorque;
+                tl.wallTorque[w] -= (point - motion.centre).cross(f.force) + f.rollingTorque;
 
                 if (recordWallSamples)
                     tl.wallSamples.push_back(
@@ -516,9 +522,10 @@ void Simulation::wallContacts() {
             }
             wc.touch = next; // touches that ended are forgotten
         };
-        // Flat faces are queued and their touches found a batch at a time (the support points
-        // of superquadrics in vector lanes); a candidate of another wall kind first empties the
-        // queue, so that every load is still added in candidate order.
+        // Flat faces of one-exponent superquadrics are queued and their touches found a batch
+        // at a time (the support points in vector lanes); such a particle's candidate of
+        // another wall kind first empties the queue, so that the loads of each particle are
+        // still added in candidate order.
         FlatTouchBatch batch;
         auto flush = [&] {
             if (batch.items() == 0) return;
@@ -535,16 +542,24 @@ void Simulation::wallContacts() {
                 WallCandidate& wc = cand[c];
                 const std::size_t i = wc.particle;
                 const Wall& wall = *walls[static_cast<std::size_t>(wc.wall)];
-                const int nf = wall.flatFacesOf(p, i, faces);
-                if (nf < 0) {
-                    flush();
-                    settle(wc, touch, wall.touchesOf(p, i, touch));
-                } else if (nf == 0) {
-                    settle(wc, touch, 0); // loads nothing: needs no place in the order
+                int nt = 0;
+                if (!flatTouchesInLanes(p, i)) {
+                    // spheres (the closed form) and two-exponent shapes gain nothing by a
+                    // batch; none of their own loads is queued, so theirs keep their order
+                    nt = wall.touchesOf(p, i, touch);
                 } else {
-                    if (!batch.fits(nf)) flush();
-                    batch.add(p, i, faces, nf, c);
+                    const int nf = wall.flatFacesOf(p, i, faces);
+                    if (nf > 0) {
+                        if (!batch.fits(nf)) flush();
+                        batch.add(p, i, faces, nf, c);
+                        continue;
+                    }
+                    if (nf < 0) { // another wall kind: after the loads queued before it
+                        flush();
+                        nt = wall.touchesOf(p, i, touch);
+                    } // nf = 0: loads nothing, needs no place in the order
                 }
+                settle(wc, touch, nt);
             }
         flush();
     }

@@ -93,6 +93,18 @@ class Wall {
         return -1;
     }
 
+    /// How the wall moves now: its velocity field rate + omega x (x - centre), in one value, so
+    /// that a loop over many contacts evaluates the motion once.
+    struct SurfaceMotion {
+        Vec3 rate, omega, centre;
+        /// as Motion::velocityAt (the same operations)
+        Vec3 velocityAt(const Vec3& x) const { return rate + omega.cross(x - centre); }
+    };
+    SurfaceMotion surfaceMotion() const {
+        return {motion_.displacementRateAt(time_), motion_.angularVelocityAt(time_),
+                motion_.centreAt(time_)};
+    }
+
     /// Velocity of the wall surface at world point x (at the wall's time).
     Vec3 surfaceVelocity(const Vec3& x) const { return motion_.velocityAt(x, time_); }
     /// The wall's angular velocity now.
