@@ -14,7 +14,6 @@ void RotationLanes::set(std::size_t k, const Quat& qk, const Vec3& w, const Vec3
     for (int a = 0; a < 3; ++a) {
         omega[a][k] = w[a];
         I[a][k] = Ik[a];
-        invI[a][k] = 1.0 / Ik[a];
         torque[a][k] = t[a];
     }
 }
@@ -49,6 +48,14 @@ DEM_ALWAYS_INLINE void kick(const double R[9], double w[3], const double invI[3]
         w[r] += h * (R[3 * r] * b[0] + R[3 * r + 1] * b[1] + R[3 * r + 2] * b[2]);
 }
 
+/// The inverse principal moments of lane k, divided here in vector lanes (not one body at a
+/// time when the lanes are filled). A moment that is not positive (none is, in a lane in use)
+/// gives 1 instead of a division by zero.
+DEM_ALWAYS_INLINE void inverseMoments(const RotationLanes& L, std::size_t k, double invI[3]) {
+    for (int a = 0; a < 3; ++a)
+        invI[a] = 1.0 / (L.I[a][k] > 0.0 ? L.I[a][k] : 1.0);
+}
+
 DEM_ALWAYS_INLINE void kickAndTurnBody(RotationLanes& L, std::size_t n, double h, double dt) {
     // lanes are independent (no alias check)
 #pragma GCC ivdep
@@ -56,7 +63,8 @@ DEM_ALWAYS_INLINE void kickAndTurnBody(RotationLanes& L, std::size_t n, double h
         double q[4] = {L.q[0][k], L.q[1][k], L.q[2][k], L.q[3][k]};
         double w[3] = {L.omega[0][k], L.omega[1][k], L.omega[2][k]};
         const double I[3] = {L.I[0][k], L.I[1][k], L.I[2][k]};
-        const double invI[3] = {L.invI[0][k], L.invI[1][k], L.invI[2][k]};
+        double invI[3];
+        inverseMoments(L, k, invI);
         const double t[3] = {L.torque[0][k], L.torque[1][k], L.torque[2][k]};
         double R[9];
         matrixOf(q, R);
@@ -92,7 +100,8 @@ DEM_ALWAYS_INLINE void kickBody(RotationLanes& L, std::size_t n, double h) {
     for (std::size_t k = 0; k < n; ++k) {
         const double q[4] = {L.q[0][k], L.q[1][k], L.q[2][k], L.q[3][k]};
         double w[3] = {L.omega[0][k], L.omega[1][k], L.omega[2][k]};
-        const double invI[3] = {L.invI[0][k], L.invI[1][k], L.invI[2][k]};
+        double invI[3];
+        inverseMoments(L, k, invI);
         const double t[3] = {L.torque[0][k], L.torque[1][k], L.torque[2][k]};
         double R[9];
         matrixOf(q, R);

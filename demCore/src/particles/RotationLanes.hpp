@@ -23,7 +23,6 @@ struct alignas(64) RotationLanes {
     double q[4][kLanes];      ///< orientation (w, x, y, z), body to world
     double omega[3][kLanes];  ///< world angular velocity
     double I[3][kLanes];      ///< principal moments
-    double invI[3][kLanes];   ///< their inverses
     double torque[3][kLanes]; ///< world torque
     /// after kickAndTurnLanes: lane k turned too fast for the lanes' series (a turn above 0.1
     /// rad); its results are not valid, and its body must take the scalar functions instead
