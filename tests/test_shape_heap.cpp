@@ -84,9 +84,13 @@ TEST(ShapeHeap, ShapedGrainsStandSteeperAndRodsPackLooser) {
                 "%.1f mm %.3f, rods %.1f deg %.1f mm %.3f\n",
                 spheres.angle, 1e3 * spheres.height, spheres.packing, blocks.angle,
                 1e3 * blocks.height, blocks.packing, rods.angle, 1e3 * rods.height, rods.packing);
-    // the spheres spread to a low mound a few grains high; both shapes stand
-    EXPECT_GT(blocks.angle, spheres.angle + 10.0);
-    EXPECT_GT(rods.angle, spheres.angle + 10.0);
+    // The spheres spread to a low mound a few grains high; both shapes stand. The heap angle of
+    // one pour is chaotic: runs of the rods whose round-off alone differed (builds, and the
+    // stiffness changed by 1e-5 relative) gave 14.7, 18.0, 18.2, 18.9, 20.4, 21.0, 24.5 deg, the
+    // blocks 17.7-20.1, the spheres 4.9 in all. The margin, 6 deg over the spheres (about three
+    // times their angle), sits below the whole spread of both shapes.
+    EXPECT_GT(blocks.angle, spheres.angle + 6.0);
+    EXPECT_GT(rods.angle, spheres.angle + 6.0);
     EXPECT_GT(blocks.height, 1.3 * spheres.height);
     EXPECT_GT(rods.height, 1.3 * spheres.height);
     // The rods pack looser. The blocks' packing is not asserted: one pour cannot resolve it.
@@ -94,8 +98,7 @@ TEST(ShapeHeap, ShapedGrainsStandSteeperAndRodsPackLooser) {
     // tolerances) gave, spheres / blocks / rods: 0.616 / 0.590 / 0.563, 0.616 / 0.576 / 0.561,
     // 0.597 / 0.614 / -, 0.616 / 0.603 / 0.560, 0.616 / 0.611 / 0.520 (heaps are chaotic).
     // The blocks' spread (0.576-0.614) spans the spheres' (0.597-0.616), the rods' stays 0.03
-    // or more below it; the angles (blocks 17.7-18.5, rods 21.7-22.2 deg against 4.9) never
-    // came near their margins.
+    // or more below it (0.535-0.567 in the pours of the angles above).
     EXPECT_LT(rods.packing, spheres.packing - 0.02);
     for (double p : {spheres.packing, blocks.packing, rods.packing}) {
         EXPECT_GT(p, 0.45);

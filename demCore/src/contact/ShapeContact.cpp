@@ -286,16 +286,16 @@ Vec3 centreLineOf(const ContactBody& i, const ContactBody& j) {
     return dist > 0.0 ? Vec3(d / dist) : Vec3::UnitZ();
 }
 
-/// Where the search starts; with `bound`, also the test on bounds of the supports (the lanes
-/// make it themselves).
-Start startOf(const ContactBody& i, const ContactBody& j, const Vec3& guess, bool bound) {
+/// Where the search starts, and the test on bounds of the supports there (the lanes make both
+/// themselves).
+Start startOf(const ContactBody& i, const ContactBody& j, const Vec3& guess) {
     Start st;
     const double gn = guess.norm();
     st.warm = gn > 0.0;
     st.u = st.warm ? Vec3(guess / gn) : centreLineOf(i, j);
     // A warm start that separated the bodies last step usually still does: test it on bounds
     // of the supports first, which needs no powers (most pairs of a dense bed are apart).
-    st.outer = bound ? outerSupport(i, st.u) + outerSupport(j, -st.u) - (j.x - i.x).dot(st.u) : 0.0;
+    st.outer = outerSupport(i, st.u) + outerSupport(j, -st.u) - (j.x - i.x).dot(st.u);
     return st;
 }
 
@@ -341,18 +341,23 @@ void shapeContacts(const ContactBody* bi, const ContactBody* bj, const Vec3* gue
     Start st[kShapeBatch];
     std::size_t lanePair[kShapeBatch];
     std::size_t used = 0;
+    lanes.start = true; // the lanes make the start directions unit
     for (std::size_t k = 0; k < n; ++k) {
         const bool lane = laneable(bi[k]) && laneable(bj[k]);
-        st[k] = startOf(bi[k], bj[k], guess[k], !lane);
         if (lane) {
-            // the first evaluations of all such pairs together (with the test on bounds)
+            // the first evaluations of all such pairs together (with the start direction and
+            // the test on bounds); their Start is completed from the lanes
+            st[k].warm = guess[k].squaredNorm() > 0.0; // as startOf: a norm above zero
             for (int a = 0; a < 3; ++a)
-                lanes.u[a][used] = st[k].u[a], lanes.d[a][used] = bj[k].x[a] - bi[k].x[a];
+                lanes.u[a][used] = guess[k][a], lanes.d[a][used] = bj[k].x[a] - bi[k].x[a];
             lanes.size[used] = bi[k].radius + bj[k].radius;
             setLaneBody(lanes, 0, used, bi[k]);
             setLaneBody(lanes, 1, used, bj[k]);
             lanePair[used++] = k;
-        } else if (st[k].outer < 0.0) {
+            continue;
+        }
+        st[k] = startOf(bi[k], bj[k], guess[k]);
+        if (st[k].outer < 0.0) {
             out[k] = apart(st[k]);
         } else {
             Search s(bi[k], bj[k], settings);
@@ -371,6 +376,7 @@ void shapeContacts(const ContactBody* bi, const ContactBody* bj, const Vec3* gue
     for (std::size_t l = 0; l < used; ++l) {
         const std::size_t k = lanePair[l];
         const double outcome = lanes.outcome[l];
+        st[k].u = Vec3(lanes.u[0][l], lanes.u[1][l], lanes.u[2][l]);
         if (outcome == SupportLanes::kBoundApart) {
             st[k].outer = lanes.outer[l];
             out[k] = apart(st[k]);

@@ -14,6 +14,26 @@ namespace {
 
 constexpr std::size_t W = SupportLanes::kLanes;
 
+/// Each lane's start direction made unit: the guess along itself, or where it is zero the
+/// centre line (d, or +z for coincident centres), as ShapeContact.cpp's startOf has it.
+DEM_ALWAYS_INLINE void startLanes(SupportLanes& L, std::size_t n) {
+    // lanes are independent (no alias check)
+#pragma GCC ivdep
+    for (std::size_t k = 0; k < n; ++k) {
+        const double gx = L.u[0][k], gy = L.u[1][k], gz = L.u[2][k];
+        const double dx = L.d[0][k], dy = L.d[1][k], dz = L.d[2][k];
+        const double gn = std::sqrt(gx * gx + gy * gy + gz * gz);
+        const double dn = std::sqrt(dx * dx + dy * dy + dz * dz);
+        const bool warm = gn > 0.0, apart = dn > 0.0;
+        const double invG = 1.0 / (warm ? gn : 1.0), invD = 1.0 / (apart ? dn : 1.0);
+        const double cx = apart ? dx * invD : 0.0, cy = apart ? dy * invD : 0.0;
+        const double cz = apart ? dz * invD : 1.0;
+        L.u[0][k] = warm ? gx * invG : cx;
+        L.u[1][k] = warm ? gy * invG : cy;
+        L.u[2][k] = warm ? gz * invG : cz;
+    }
+}
+
 /// The tangent basis t1, t2 at each lane's u (ShapeContact.cpp's tangentBasis).
 DEM_ALWAYS_INLINE void tangentLanes(SupportLanes& L, std::size_t n) {
     // lanes are independent (no alias check)
@@ -206,6 +226,7 @@ DEM_ALWAYS_INLINE void firstStepLanes(SupportLanes& L, std::size_t n) {
 }
 
 DEM_ALWAYS_INLINE void evaluateBody(SupportLanes& L, std::size_t n) {
+    if (L.start) startLanes(L, n);
     tangentLanes(L, n);
     double hi[W], hj[W], c11[W], c12[W], c22[W], oi[W], oj[W];
     bodyLanes<0>(L, n, hi, L.hi[0], L.hi[1], L.hi[2], oi);

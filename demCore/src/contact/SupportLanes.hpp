@@ -41,7 +41,11 @@ struct alignas(64) SupportLanes {
         double bound[kLanes];  ///< bounding radius
     };
     // inputs
-    double u[3][kLanes]; ///< unit direction from i into j
+    /// unit direction from i into j; with `start`, the search's start direction as given (the
+    /// last step's normal, of any length, or zero: the centre line), made unit in the lanes
+    /// first, and the unit direction used on output
+    double u[3][kLanes];
+    bool start = false;
     double d[3][kLanes]; ///< x_j - x_i
     double size[kLanes]; ///< the sum of the bounding radii (the scale of the tolerances)
     // the narrow phase's tolerances (ShapeContactSettings), fractions of the size
