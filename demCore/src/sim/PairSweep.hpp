@@ -83,12 +83,14 @@ struct ContactCounter {
         slip = 0.0;
         records.clear();
     }
-    void count(double overlapFrac, const ContactForce& f) {
+    /// One contact: its overlap over the smaller diameter and the energy in its springs.
+    void count(double overlapFrac, double elasticEnergy) {
         ++stats.contacts;
         stats.meanOverlap += overlapFrac;
         stats.maxOverlap = std::max(stats.maxOverlap, overlapFrac);
-        stats.elasticEnergy += f.elasticEnergy;
+        stats.elasticEnergy += elasticEnergy;
     }
+    void count(double overlapFrac, const ContactForce& f) { count(overlapFrac, f.elasticEnergy); }
     void book(const ContactForce& f, const ContactRecord& r) {
         slip += f.slipDissipation;
         records.push_back(r);
@@ -257,17 +259,13 @@ template <class Law> void runShapeLaw(PairSweep& s, ShapeLawLanes<Law>& L) {
     SphereContactBatch& b = L.b;
     if (b.n == 0) return;
     lawBatch(*L.law, b, s.dt);
-    ContactStats& stats = s.counter.stats;
     for (unsigned c = 0; c < b.n; ++c) {
         const Vec3 f(b.fx[c], b.fy[c], b.fz[c]);
         const Vec3 roll = b.rolling ? Vec3(b.tx[c], b.ty[c], b.tz[c]) : Vec3::Zero();
         s.target.add(L.i[c], f, L.ai[c].cross(f) + roll);
         s.target.add(L.j[c], -f, -(L.aj[c].cross(f) + roll));
         s.history[L.k[c]].tangentialSpring = Vec3(b.sx[c], b.sy[c], b.sz[c]);
-        ++stats.contacts;
-        stats.meanOverlap += L.frac[c];
-        stats.maxOverlap = std::max(stats.maxOverlap, L.frac[c]);
-        stats.elasticEnergy += b.elastic[c];
+        s.counter.count(L.frac[c], b.elastic[c]);
     }
     b.n = 0;
 }
@@ -292,8 +290,7 @@ template <class Law, bool Energy> void flushShapes(PairSweep& s, PendingShapes<L
     const ParticleStore& p = s.p;
     // without energy books a law with computeBatch takes the touching pairs in lanes
     constexpr bool kLanes = !Energy && HasBatch<Law>::value;
-    std::conditional_t<kLanes, ShapeLawLanes<Law>, char> lanes;
-    if constexpr (kLanes) lanes.b.n = 0;
+    std::conditional_t<kLanes, ShapeLawLanes<Law>, char> lanes; // (empty: b.n starts at 0)
     for (std::size_t b = 0; b < pend.n; ++b) {
         const ShapeContact& c = cs[b];
         const std::uint32_t i = pend.i[b], j = pend.j[b], k = pend.k[b];

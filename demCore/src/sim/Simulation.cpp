@@ -471,7 +471,7 @@ void Simulation::wallContacts() {
             const std::size_t i = wc.particle;
             const auto w = static_cast<std::size_t>(wc.wall);
             const Wall& wall = *walls[w];
-            const Wall::SurfaceMotion& motion = wallMotion_[w];
+            const Motion::Field& motion = wallMotion_[w];
             if (nt == 0) {
                 // most candidates touch nothing (they are within the skin): forget the
                 // touches that ended, without building and copying a fresh set

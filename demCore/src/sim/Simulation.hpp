@@ -197,7 +197,7 @@ class Simulation {
     std::vector<Vec3> haloForce_, haloTorque_;
     /// the non-spherical particles' rotation matrices of this step (PairSweep::rotation)
     std::vector<Mat3> rotation_;
-    std::vector<Wall::SurfaceMotion> wallMotion_; ///< each wall's, this step (wallContacts)
+    std::vector<Motion::Field> wallMotion_; ///< each wall's, this step (wallContacts)
     /// who runs each block this step (PairSweep::claims); the stamp counts the pair loops run
     std::vector<std::atomic<std::uint64_t>> blockClaims_;
     std::uint64_t claimStamp_ = 0;

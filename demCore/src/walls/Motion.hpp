@@ -133,10 +133,17 @@ struct Motion {
     Vec3 angularVelocityAt(double t) const {
         return rotates() ? Vec3(angularSpeedAt(t) * axis) : Vec3::Zero();
     }
-    /// surface velocity at world point p and time t
-    Vec3 velocityAt(const Vec3& p, double t) const {
-        return displacementRateAt(t) + angularVelocityAt(t).cross(p - centreAt(t));
+    /// The velocity field at time t, rate + omega x (x - centre), as one value: a loop over
+    /// many points evaluates the motion once.
+    struct Field {
+        Vec3 rate, omega, centre;
+        Vec3 velocityAt(const Vec3& x) const { return rate + omega.cross(x - centre); }
+    };
+    Field fieldAt(double t) const {
+        return {displacementRateAt(t), angularVelocityAt(t), centreAt(t)};
     }
+    /// surface velocity at world point p and time t
+    Vec3 velocityAt(const Vec3& p, double t) const { return fieldAt(t).velocityAt(p); }
 };
 
 } // namespace dem

@@ -93,24 +93,13 @@ class Wall {
         return -1;
     }
 
-    /// How the wall moves now: its velocity field rate + omega x (x - centre), in one value, so
-    /// that a loop over many contacts evaluates the motion once.
-    struct SurfaceMotion {
-        Vec3 rate, omega, centre;
-        /// as Motion::velocityAt (the same operations)
-        Vec3 velocityAt(const Vec3& x) const { return rate + omega.cross(x - centre); }
-    };
-    SurfaceMotion surfaceMotion() const {
-        return {motion_.displacementRateAt(time_), motion_.angularVelocityAt(time_),
-                motion_.centreAt(time_)};
-    }
-
+    /// How the wall's surface moves now (Motion::Field): its velocity at any point, its angular
+    /// velocity, and the centre torques on the wall are taken about.
+    Motion::Field surfaceMotion() const { return motion_.fieldAt(time_); }
     /// Velocity of the wall surface at world point x (at the wall's time).
     Vec3 surfaceVelocity(const Vec3& x) const { return motion_.velocityAt(x, time_); }
     /// The wall's angular velocity now.
     Vec3 angularVelocity() const { return motion_.angularVelocityAt(time_); }
-    /// The point torques on the wall are taken about (its motion's centre, now).
-    Vec3 torqueCentre() const { return motion_.centreAt(time_); }
 
     /// True for walls whose elements are pieces of one continuous surface (triangle meshes): a
     /// contact that moves onto a neighbouring element keeps its history (matched by normal).
