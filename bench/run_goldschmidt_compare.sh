@@ -11,7 +11,8 @@
 # subCycles"). demFoam's DEM then takes the largest N of that log per fluid step (STEPS=
 # overrides it, e.g. STEPS=12 for twelve DEM steps per fluid step whatever DPMFoam took). The
 # fluid's linear solvers and tolerances are DPMFoam's too (GAMG for p, 1e-6; U 1e-5), where the
-# tutorial solves tighter.
+# tutorial solves tighter; its gradients are cached as the tutorial's are (DPMFoam's tutorial
+# as shipped caches none, and its laplacians are "corrected", on the same orthogonal mesh).
 #
 #   bench/run_goldschmidt_compare.sh [SIM=0.005]      (DEMFOAM=build/coupling/demFoam)
 set -eo pipefail
@@ -55,6 +56,7 @@ solvers
     U      { solver smoothSolver; smoother symGaussSeidel; tolerance 1e-05; relTol 0.1; }
     UFinal { solver smoothSolver; smoother symGaussSeidel; tolerance 1e-05; relTol 0; }
 }
+cache { grad(U); grad(p); }
 PIMPLE { nOuterCorrectors 1; nCorrectors 2; momentumPredictor yes; nNonOrthogonalCorrectors 0; pRefCell 0; pRefValue 0; }
 EOF_SOLUTION
 sed -i "s/particles: {interval: 0.01}/particles: {interval: 1}/" dem.yaml

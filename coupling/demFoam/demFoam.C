@@ -163,6 +163,7 @@ int main(int argc, char* argv[])
         while (pimple.loop())
         {
             #include "UEqn.H"
+            #include "pFactors.H"
             while (pimple.correct())
             {
                 #include "pEqn.H"
