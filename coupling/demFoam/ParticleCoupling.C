@@ -284,10 +284,11 @@ void ParticleCoupling::addShare(std::vector<Share>& shares, std::size_t first, l
     shares.push_back({cell, w});
 }
 
-label ParticleCoupling::shareParticle(const dem::ParticleStore& p, std::size_t i, label& c0,
-                                      bool search, ThreadScratch& scratch) const {
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) label
+ParticleCoupling::shareParticle(const dem::ParticleStore& p, std::size_t i, label& c0, bool search,
+                                ThreadScratch& scratch) const {
     std::vector<Share>& out = scratch.shares;
-    const std::size_t first = out.size();
+    const std::size_t first0 = out.size(); // this particle's shares are out[first0, end)
     if (centreOnly_) {
         if (!search) c0 = nearCell(toFoam(p.x[i]), c0);
         if (c0 == kUnknown) return -1;
@@ -297,15 +298,20 @@ label ParticleCoupling::shareParticle(const dem::ParticleStore& p, std::size_t i
     }
     const dem::SampleLattice& lattice = lattices_[static_cast<std::size_t>(p.shape[i] + 1)];
     const double scale = p.isSphere(i) ? p.radius[i] : 1.0;
-    // the points as three coordinate arrays: each test below runs over all of them at once. A
-    // sphere's lattice is not turned with it (its orientation changes nothing of its volume):
-    // its points are the centre plus the unit sphere's scaled by the radius
+    // the points as three coordinate arrays, in blocks of kLanes (the last padded with points
+    // at the centre that are never placed): each test below runs over whole blocks at once,
+    // which the compiler makes vector code of. A sphere's lattice is not turned with it (its
+    // orientation changes nothing of its volume): its points are the centre plus the unit
+    // sphere's scaled by the radius
     const std::size_t m = lattice.offsets.size();
-    scratch.x.resize(m), scratch.y.resize(m), scratch.z.resize(m), scratch.in.resize(m);
+    const std::size_t M = (m + kLanes - 1) / kLanes * kLanes;
+    scratch.x.resize(M), scratch.y.resize(M), scratch.z.resize(M);
+    scratch.todo.resize(M), scratch.in.resize(M), scratch.term.resize(M);
     double* const X = scratch.x.data();
     double* const Y = scratch.y.data();
     double* const Z = scratch.z.data();
-    double* const in = scratch.in.data();
+    double* const todo = scratch.todo.data(); // 1: not placed yet
+    double* const in = scratch.in.data();     // 1: placed in the cell of this pass
     if (p.isSphere(i)) {
         for (std::size_t k = 0; k < m; ++k) {
             const dem::Vec3 w = p.x[i] + scale * lattice.offsets[k];
@@ -318,6 +324,10 @@ label ParticleCoupling::shareParticle(const dem::ParticleStore& p, std::size_t i
             X[k] = w.x(), Y[k] = w.y(), Z[k] = w.z();
         }
     }
+    for (std::size_t k = 0; k < M; ++k)
+        todo[k] = k < m ? 1.0 : 0.0;
+    for (std::size_t k = m; k < M; ++k)
+        X[k] = p.x[i].x(), Y[k] = p.x[i].y(), Z[k] = p.x[i].z();
     const point centre = toFoam(p.x[i]);
     // a sub-point stands for a small cube of the particle, of side h (the lattice spacing):
     // the part of that cube beyond a face of its cell goes to the cell across, so the mapped
@@ -329,25 +339,38 @@ label ParticleCoupling::shareParticle(const dem::ParticleStore& p, std::size_t i
     const scalar reach = lattice.spread * scale + 0.5 * h;
     const scalar within = reach * (1 + 1e-6) + 1e-9 * reach;
     std::vector<label>& near = scratch.faces; // the faces of the cell within reach
+    // a sum over the points, in lanes (a vector add each block), then over the lanes in
+    // order: the same for one block as adding the points one after another
+    auto sumOver = [M](const double* part) {
+        double lane[kLanes] = {};
+        for (std::size_t b = 0; b < M; b += kLanes)
+            for (std::size_t k = 0; k < kLanes; ++k)
+                lane[k] += part[b + k];
+        double sum = 0;
+        for (std::size_t k = 0; k < kLanes; ++k)
+            sum += lane[k];
+        return sum;
+    };
+    double* const term = scratch.term.data();
 
-    // The points still to place are [0, left): those in cell c are placed at once, the rest
-    // kept at the front, and the cell of the first of them is the next c.
-    std::size_t left = m;
+    // Each pass places the points still to place (todo) that lie in cell c; the cell of the
+    // first point left (the lowest index) is the next c.
+    std::size_t left = m, first = 0;
     label count = 0;
     label c = c0;
-    // c was found for point 0, which is then placed there whatever the face planes say (OpenFOAM's
-    // own search may disagree with them by round-off, and each pass must place one point)
+    // c was found for the first point, which is then placed there whatever the face planes say
+    // (OpenFOAM's own search may disagree with them by round-off, and each pass must place one)
     bool forced = false;
-    // c is only a guess for point 0: the cell across the face of the last cell it lies beyond
-    // (right but at corners); where wrong, the next cell is searched for
+    // c is only a guess for the first point: the cell across the face of the last cell it lies
+    // beyond (right but at corners); where wrong, the next cell is searched for
     bool guessed = false, guessWrong = false;
     // c0 is only the last map's cell of the centre: if the centre has left it (beyond one of
     // its faces, found in the first pass over them), the centre's cell is searched for first
     bool centreUnsure = !search;
     while (left > 0) {
         if (c >= 0) {
-            for (std::size_t k = 0; k < left; ++k)
-                in[k] = 1.0;
+            for (std::size_t k = 0; k < M; ++k)
+                in[k] = todo[k];
             near.clear();
             bool centreLeft = false;
             for (label f = planeStart_[c]; f < planeStart_[c + 1]; ++f) {
@@ -362,7 +385,7 @@ label ParticleCoupling::shareParticle(const dem::ParticleStore& p, std::size_t i
                 const double ax = face.area.x(), ay = face.area.y(), az = face.area.z();
                 const double cx = face.centre.x(), cy = face.centre.y(), cz = face.centre.z();
                 // OpenFOAM's face-plane test (polyMesh::FACE_PLANES), the same arithmetic
-                for (std::size_t k = 0; k < left; ++k)
+                for (std::size_t k = 0; k < M; ++k)
                     in[k] =
                         ax * (X[k] - cx) + ay * (Y[k] - cy) + az * (Z[k] - cz) > 0 ? 0.0 : in[k];
             }
@@ -375,11 +398,9 @@ label ParticleCoupling::shareParticle(const dem::ParticleStore& p, std::size_t i
                     continue;
                 }
             }
-            if (forced) in[0] = 1.0;
-            guessWrong = guessed && in[0] == 0.0;
-            double here = 0;
-            for (std::size_t k = 0; k < left; ++k)
-                here += in[k];
+            if (forced) in[first] = 1.0;
+            guessWrong = guessed && in[first] == 0.0;
+            const double here = sumOver(in);
             if (here > 0) {
                 // the cubes of the points here spill across the faces to other cells (not
                 // across walls or into another rank's cells: there the cube stays here)
@@ -389,32 +410,29 @@ label ParticleCoupling::shareParticle(const dem::ParticleStore& p, std::size_t i
                     if (face.other < 0) continue;
                     const double nx = face.normal.x(), ny = face.normal.y(), nz = face.normal.z();
                     const double cx = face.centre.x(), cy = face.centre.y(), cz = face.centre.z();
-                    double spill = 0;
-                    for (std::size_t k = 0; k < left; ++k) {
+                    for (std::size_t k = 0; k < M; ++k) {
                         const double inside =
                             (cx - X[k]) * nx + (cy - Y[k]) * ny + (cz - Z[k]) * nz;
-                        spill += in[k] * std::min(0.5, std::max(0.0, 0.5 - inside * perH));
+                        term[k] = in[k] * std::min(0.5, std::max(0.0, 0.5 - inside * perH));
                     }
+                    const double spill = sumOver(term);
                     if (spill <= 0) continue;
-                    addShare(out, first, face.other, spill);
+                    addShare(out, first0, face.other, spill);
                     own -= spill;
                 }
-                addShare(out, first, c, own);
+                addShare(out, first0, c, own);
                 count += static_cast<label>(here);
-                // the others to the front, in order (written always, kept where not here: no
-                // branch to mispredict)
-                std::size_t kept = 0;
-                for (std::size_t k = 0; k < left; ++k) {
-                    X[kept] = X[k], Y[kept] = Y[k], Z[kept] = Z[k];
-                    kept += in[k] == 0.0;
-                }
-                left = kept;
+                for (std::size_t k = 0; k < M; ++k)
+                    todo[k] -= in[k];
+                left -= static_cast<std::size_t>(here);
+                if (left == 0) break;
+                while (todo[first] == 0.0)
+                    ++first;
             }
-            if (left == 0) break;
         }
         // the cell of the first point not placed: first the guess, then a search from the
         // centre's cell
-        const point x0(X[0], Y[0], Z[0]);
+        const point x0(X[first], Y[first], Z[first]);
         if (c >= 0 && !guessWrong) {
             const label beyond = faceBeyond(x0, c);
             if (beyond >= 0 && planes_[beyond].other >= 0) {
@@ -427,16 +445,18 @@ label ParticleCoupling::shareParticle(const dem::ParticleStore& p, std::size_t i
         label next = c0 >= 0 ? nearCell(x0, c0) : kUnknown;
         if (next == kUnknown) {
             if (!search) {
-                out.resize(first);
+                out.resize(first0);
                 return -1;
             }
             next = locate(x0, c0);
         }
         forced = true;
         if (next < 0) {
-            // in no cell of this rank: dropped (the last point takes its place)
-            --left;
-            X[0] = X[left], Y[0] = Y[left], Z[0] = Z[left];
+            // in no cell of this rank: dropped
+            todo[first] = 0.0;
+            if (--left == 0) break;
+            while (todo[first] == 0.0)
+                ++first;
         }
         c = next;
     }

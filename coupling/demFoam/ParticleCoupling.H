@@ -87,12 +87,17 @@ class ParticleCoupling {
     /// are shares[first, end)).
     static void addShare(std::vector<Share>& shares, std::size_t first, Foam::label cell,
                          Foam::scalar w);
+    /// shareParticle's tests run over blocks of this many sample points (a vector register of
+    /// doubles on AVX-512; two on AVX2).
+    static constexpr std::size_t kLanes = 8;
     /// Per thread of map(): the shares of its particles, one after another, and one particle's
     /// sample points. Apart in memory, so that threads filling them share no cache line.
     struct alignas(64) ThreadScratch {
         std::vector<Share> shares;
-        std::vector<double> x, y, z, in; ///< one particle's points, and which are in a cell
-        std::vector<Foam::label> faces;  ///< the faces of one cell that its points may cross
+        /// one particle's points, which are still to place, which are in a cell, and a term
+        /// of a sum over them
+        std::vector<double> x, y, z, todo, in, term;
+        std::vector<Foam::label> faces; ///< the faces of one cell that its points may cross
     };
     /// Particle i's shares of its cells, one per sample point found on this rank (to be scaled
     /// by 1 / the points found on all ranks), appended to scratch.shares. c0: with `search`,
