@@ -38,8 +38,8 @@ while (pimple.correctNonOrthogonal())
 
 p.relax();
 
-// the cell velocity from the face pressure fluxes (not the cell-centre gradient): at the sharp
-// eps jumps of a bed's surface a centred gradient decouples neighbouring cells, and the drag,
-// which takes the cell velocity, is then wrong there
+// the cell velocity with the cell-centre pressure gradient (the momentum predictor's, computed
+// again only because p has changed): in a cell cut by a bed's surface it averages across the
+// eps jump (docs/models/coupling.md, "Limits")
 U = HbyA - rAUeps*fvc::grad(p);
 U.correctBoundaryConditions();

@@ -8,10 +8,10 @@ const volScalarField rAUeps(rAU*voidfraction);
 const surfaceScalarField epsf(fvc::interpolate(voidfraction));
 const surfaceScalarField rAUepsOnFaces(fvc::interpolate(rAUeps));
 const surfaceScalarField rAUepsf("rAUepsf", epsf*rAUepsOnFaces);
+const volScalarField ddtEps(fvc::ddt(voidfraction));
 // The old-time part of H (eps_o U_o / dt) enters the flux through the face flux it really had,
 // phi_o, not through interpolated cell values (the time-derivative flux correction, in the
 // form OpenFOAM's compressible solvers use with rho: here eps): without it an odd-even pattern
 // of the cell velocities, invisible to interpolated fluxes, is never damped, and the drag,
 // which takes the cell velocity, inherits it. It takes only old-time fields.
-const volScalarField ddtEps(fvc::ddt(voidfraction));
 const surfaceScalarField phiDdtCorr(rAUepsOnFaces*fvc::ddtCorr(voidfraction, U, phi));
