@@ -59,7 +59,7 @@ solvers
 cache { grad(U); grad(p); }
 PIMPLE { nOuterCorrectors 1; nCorrectors 2; momentumPredictor yes; nNonOrthogonalCorrectors 0; pRefCell 0; pRefValue 0; }
 EOF_SOLUTION
-sed -i "s/particles: {interval: 0.01}/particles: {interval: 1}/" dem.yaml
+sed -i "s/particles: {interval: [0-9.e-]*}/particles: {interval: 1}/" dem.yaml
 # DPMFoam's parcels carry no orientation; neither do the spheres here
 printf '\nintegration: {sphereOrientation: false}\n' >> dem.yaml
 blockMesh > log.blockMesh 2>&1

@@ -2,7 +2,7 @@
 # tutorial "Goldschmidt" (their start positions, converted by Allrun into constant/grains.txt),
 # fluidised by air at 1.875 m/s.
 time:
-  endTime: 0.5                # demFoam takes its end time from system/controlDict
+  endTime: 1.5                # demFoam takes its end time from system/controlDict
   stepsPerCollision: 15
 
 gravity: [0, 0, -9.81]
@@ -28,6 +28,6 @@ interactions:
     friction: 0.09
 
 output:
-  particles: {interval: 0.01}
+  particles: {interval: 0.05}   # 6 MB a snapshot
   restart: {interval: 0.5}
   log: {interval: 0.01}
