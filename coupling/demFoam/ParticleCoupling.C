@@ -306,7 +306,7 @@ ParticleCoupling::shareParticle(const dem::ParticleStore& p, std::size_t i, labe
     const std::size_t m = lattice.offsets.size();
     const std::size_t M = (m + kLanes - 1) / kLanes * kLanes;
     scratch.x.resize(M), scratch.y.resize(M), scratch.z.resize(M);
-    scratch.todo.resize(M), scratch.in.resize(M), scratch.term.resize(M);
+    scratch.todo.resize(M), scratch.in.resize(M);
     double* const X = scratch.x.data();
     double* const Y = scratch.y.data();
     double* const Z = scratch.z.data();
@@ -351,7 +351,6 @@ ParticleCoupling::shareParticle(const dem::ParticleStore& p, std::size_t i, labe
             sum += lane[k];
         return sum;
     };
-    double* const term = scratch.term.data();
 
     // Each pass places the points still to place (todo) that lie in cell c; the cell of the
     // first point left (the lowest index) is the next c.
@@ -410,12 +409,17 @@ ParticleCoupling::shareParticle(const dem::ParticleStore& p, std::size_t i, labe
                     if (face.other < 0) continue;
                     const double nx = face.normal.x(), ny = face.normal.y(), nz = face.normal.z();
                     const double cx = face.centre.x(), cy = face.centre.y(), cz = face.centre.z();
-                    for (std::size_t k = 0; k < M; ++k) {
-                        const double inside =
-                            (cx - X[k]) * nx + (cy - Y[k]) * ny + (cz - Z[k]) * nz;
-                        term[k] = in[k] * std::min(0.5, std::max(0.0, 0.5 - inside * perH));
-                    }
-                    const double spill = sumOver(term);
+                    double lane[kLanes] = {};
+                    for (std::size_t b = 0; b < M; b += kLanes)
+                        for (std::size_t k = 0; k < kLanes; ++k) {
+                            const double inside =
+                                (cx - X[b + k]) * nx + (cy - Y[b + k]) * ny + (cz - Z[b + k]) * nz;
+                            lane[k] +=
+                                in[b + k] * std::min(0.5, std::max(0.0, 0.5 - inside * perH));
+                        }
+                    double spill = 0;
+                    for (std::size_t k = 0; k < kLanes; ++k)
+                        spill += lane[k];
                     if (spill <= 0) continue;
                     addShare(out, first0, face.other, spill);
                     own -= spill;

@@ -94,9 +94,8 @@ class ParticleCoupling {
     /// sample points. Apart in memory, so that threads filling them share no cache line.
     struct alignas(64) ThreadScratch {
         std::vector<Share> shares;
-        /// one particle's points, which are still to place, which are in a cell, and a term
-        /// of a sum over them
-        std::vector<double> x, y, z, todo, in, term;
+        /// one particle's points, which are still to place, and which are in a cell
+        std::vector<double> x, y, z, todo, in;
         std::vector<Foam::label> faces; ///< the faces of one cell that its points may cross
     };
     /// Particle i's shares of its cells, one per sample point found on this rank (to be scaled
