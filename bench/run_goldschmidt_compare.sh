@@ -11,8 +11,9 @@
 # subCycles"). demFoam's DEM then takes the largest N of that log per fluid step (STEPS=
 # overrides it, e.g. STEPS=12 for twelve DEM steps per fluid step whatever DPMFoam took). The
 # fluid's linear solvers and tolerances are DPMFoam's too (GAMG for p, 1e-6; U 1e-5), where the
-# tutorial solves tighter; its gradients are cached as the tutorial's are (DPMFoam's tutorial
-# as shipped caches none, and its laplacians are "corrected", on the same orthogonal mesh).
+# tutorial solves tighter. demFoam caches grad(U) and grad(p) and takes the tutorial's
+# uncorrected laplacians; DPMFoam runs as shipped (no cache, "corrected" on the same orthogonal
+# mesh: run with both settings, it took the same time, docs/PERFORMANCE.md).
 #
 #   bench/run_goldschmidt_compare.sh [SIM=0.005]      (DEMFOAM=build/coupling/demFoam)
 set -eo pipefail
