@@ -339,13 +339,14 @@ ParticleCoupling::shareParticle(const dem::ParticleStore& p, std::size_t i, labe
     const scalar reach = lattice.spread * scale + 0.5 * h;
     const scalar within = reach * (1 + 1e-6) + 1e-9 * reach;
     std::vector<label>& near = scratch.faces; // the faces of the cell within reach
-    // a sum over the points, in lanes (a vector add each block), then over the lanes in
-    // order: the same for one block as adding the points one after another
-    auto sumOver = [M](const double* part) {
+    // the sum of term(point) over the points, in lanes held in registers (a vector add each
+    // block), then over the lanes in order: the same for one block as adding the points one
+    // after another
+    auto sumOver = [M](auto term) {
         double lane[kLanes] = {};
         for (std::size_t b = 0; b < M; b += kLanes)
             for (std::size_t k = 0; k < kLanes; ++k)
-                lane[k] += part[b + k];
+                lane[k] += term(b + k);
         double sum = 0;
         for (std::size_t k = 0; k < kLanes; ++k)
             sum += lane[k];
@@ -399,7 +400,7 @@ ParticleCoupling::shareParticle(const dem::ParticleStore& p, std::size_t i, labe
             }
             if (forced) in[first] = 1.0;
             guessWrong = guessed && in[first] == 0.0;
-            const double here = sumOver(in);
+            const double here = sumOver([in](std::size_t k) { return in[k]; });
             if (here > 0) {
                 // the cubes of the points here spill across the faces to other cells (not
                 // across walls or into another rank's cells: there the cube stays here)
@@ -409,17 +410,11 @@ ParticleCoupling::shareParticle(const dem::ParticleStore& p, std::size_t i, labe
                     if (face.other < 0) continue;
                     const double nx = face.normal.x(), ny = face.normal.y(), nz = face.normal.z();
                     const double cx = face.centre.x(), cy = face.centre.y(), cz = face.centre.z();
-                    double lane[kLanes] = {};
-                    for (std::size_t b = 0; b < M; b += kLanes)
-                        for (std::size_t k = 0; k < kLanes; ++k) {
-                            const double inside =
-                                (cx - X[b + k]) * nx + (cy - Y[b + k]) * ny + (cz - Z[b + k]) * nz;
-                            lane[k] +=
-                                in[b + k] * std::min(0.5, std::max(0.0, 0.5 - inside * perH));
-                        }
-                    double spill = 0;
-                    for (std::size_t k = 0; k < kLanes; ++k)
-                        spill += lane[k];
+                    const double spill = sumOver([&](std::size_t k) {
+                        const double inside =
+                            (cx - X[k]) * nx + (cy - Y[k]) * ny + (cz - Z[k]) * nz;
+                        return in[k] * std::min(0.5, std::max(0.0, 0.5 - inside * perH));
+                    });
                     if (spill <= 0) continue;
                     addShare(out, first0, face.other, spill);
                     own -= spill;
