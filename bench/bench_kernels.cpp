@@ -1,8 +1,9 @@
 // Micro-benchmarks of the hot kernels: one sphere contact evaluation, a full time step of a dense
 // bed (neighbour upkeep + contacts + integration), and integration alone.
 // Run: build/bench/bench_kernels
-#include "contact/LinearSpringDashpot.hpp"
+#include "laws/LinearSpringDashpot.hpp"
 #include "sim/Simulation.hpp"
+#include "walls/PrimitiveWalls.hpp"
 
 #include <benchmark/benchmark.h>
 

@@ -1,12 +1,13 @@
 // Small helpers shared by the tests: build a Simulation by hand, without a case file.
 #pragma once
 
-#include "contact/HertzMindlin.hpp"
-#include "contact/LinearSpringDashpot.hpp"
+#include "laws/HertzMindlin.hpp"
+#include "laws/LinearSpringDashpot.hpp"
 #include "creation/ParticleCreation.hpp"
 #include "geometry/MillGeometry.hpp"
 #include "sim/Simulation.hpp"
 #include "walls/MeshWall.hpp"
+#include "walls/PrimitiveWalls.hpp"
 
 #include <gtest/gtest.h>
 

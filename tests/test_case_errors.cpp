@@ -7,7 +7,7 @@
 #include "TestSupport.hpp"
 
 #include "core/Error.hpp"
-#include "sim/Case.hpp"
+#include "case/Case.hpp"
 
 #include <gtest/gtest.h>
 

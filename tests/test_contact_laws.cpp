@@ -3,6 +3,7 @@
 #include "TestSupport.hpp"
 
 #include "contact/Restitution.hpp"
+#include "walls/PrimitiveWalls.hpp"
 
 #include <gtest/gtest.h>
 

@@ -6,7 +6,7 @@
 
 #include "creation/ParticleCreation.hpp"
 #include "functions/HeapAngle.hpp"
-#include "sim/Case.hpp"
+#include "case/Case.hpp"
 
 #include <gtest/gtest.h>
 

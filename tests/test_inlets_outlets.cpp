@@ -6,6 +6,7 @@
 #include "creation/Inlet.hpp"
 #include "creation/Outlet.hpp"
 #include "io/Dict.hpp"
+#include "walls/PrimitiveWalls.hpp"
 
 #include <gtest/gtest.h>
 

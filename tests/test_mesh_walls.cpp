@@ -11,8 +11,8 @@
 #include "geometry/MillGeometry.hpp"
 #include "geometry/ScreenDeckGeometry.hpp"
 #include "walls/MeshWall.hpp"
-#include "walls/StlFile.hpp"
-#include "walls/TriangleMesh.hpp"
+#include "mesh/StlFile.hpp"
+#include "mesh/TriangleMesh.hpp"
 
 #include <gtest/gtest.h>
 

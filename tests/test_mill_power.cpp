@@ -10,8 +10,8 @@
 #include "functions/WallForces.hpp"
 #include "geometry/MillGeometry.hpp"
 #include "walls/MeshWall.hpp"
-#include "walls/StlFile.hpp"
-#include "walls/TriangleMesh.hpp"
+#include "mesh/StlFile.hpp"
+#include "mesh/TriangleMesh.hpp"
 
 #include <gtest/gtest.h>
 

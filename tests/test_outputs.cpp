@@ -4,8 +4,8 @@
 // output is ever left half-written when the run is killed (SIGKILL) at a random moment.
 #include "TestSupport.hpp"
 
-#include "io/Restart.hpp"
-#include "io/SnapshotWriter.hpp"
+#include "output/Restart.hpp"
+#include "output/SnapshotWriter.hpp"
 
 #include <gtest/gtest.h>
 #include <hdf5.h>

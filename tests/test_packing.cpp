@@ -4,6 +4,7 @@
 #include "TestSupport.hpp"
 
 #include "creation/ParticleCreation.hpp"
+#include "walls/PrimitiveWalls.hpp"
 
 #include <gtest/gtest.h>
 

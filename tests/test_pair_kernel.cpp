@@ -6,6 +6,7 @@
 #include "TestSupport.hpp"
 
 #include "sim/BatchedSphereSweep.hpp"
+#include "walls/PrimitiveWalls.hpp"
 
 #include <gtest/gtest.h>
 #include <omp.h>

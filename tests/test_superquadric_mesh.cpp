@@ -12,10 +12,11 @@
 #include "contact/ShapeTriangleContact.hpp"
 #include "core/Error.hpp"
 #include "shapes/SupportFunction.hpp"
-#include "sim/Case.hpp"
+#include "case/Case.hpp"
 #include "walls/MeshWall.hpp"
-#include "walls/StlFile.hpp"
-#include "walls/TriangleMesh.hpp"
+#include "mesh/StlFile.hpp"
+#include "mesh/TriangleMesh.hpp"
+#include "walls/PrimitiveWalls.hpp"
 
 #include <gtest/gtest.h>
 

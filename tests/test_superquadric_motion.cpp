@@ -9,6 +9,7 @@
 
 #include "core/Error.hpp"
 #include "particles/RigidRotation.hpp"
+#include "walls/PrimitiveWalls.hpp"
 
 #include <gtest/gtest.h>
 

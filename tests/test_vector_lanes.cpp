@@ -14,6 +14,7 @@
 #include "particles/RotationLanes.hpp"
 #include "shapes/SupportFunction.hpp"
 #include "walls/FlatTouchBatch.hpp"
+#include "walls/PrimitiveWalls.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,6 +2,7 @@
 // The wall candidate list: no contact can start unseen between rebuilds, history follows its
 // particle by id through re-ordering, and walls whose shape moves are searched every step.
 #include "walls/WallContactList.hpp"
+#include "walls/PrimitiveWalls.hpp"
 
 #include <gtest/gtest.h>
 

@@ -4,6 +4,7 @@
 // a sphere on a floor lifted by a table rides up with it.
 #include "TestSupport.hpp"
 #include "walls/Motion.hpp"
+#include "walls/PrimitiveWalls.hpp"
 
 #include <gtest/gtest.h>
 

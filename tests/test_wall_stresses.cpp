@@ -7,6 +7,7 @@
 #include "core/Error.hpp"
 #include "functions/WallStresses.hpp"
 #include "io/Dict.hpp"
+#include "walls/PrimitiveWalls.hpp"
 
 #include <gtest/gtest.h>
 #include <hdf5.h>

@@ -25,7 +25,7 @@ Description
 #include "ParticleCoupling.H"
 
 #include "core/Error.hpp"
-#include "sim/CaseRun.hpp"
+#include "case/CaseRun.hpp"
 
 #include <chrono>
 #include <cstdlib>

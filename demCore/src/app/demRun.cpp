@@ -1,7 +1,7 @@
 // demRun: runs a dry DEM case directory holding dem.yaml.
 //   demRun [CASE_DIR] [-restart] [-threads N] [-help]
 #include "core/Error.hpp"
-#include "sim/Case.hpp"
+#include "case/Case.hpp"
 
 #include <CLI/CLI.hpp>
 

@@ -1,9 +1,9 @@
-// The contact-law contract and its run-time selection table.
+// The contact-law contract, as the engine sees it.
 //
 // A law is a small parameter object for one pair of materials: its constructor reads and checks
 // its own block of the case file and precomputes constants (damping from restitution); evaluate()
-// maps a ContactGeometry and the contact's history to a force. A new law is one new file plus one
-// line in the table in ContactLawTable.cpp.
+// maps a ContactGeometry and the contact's history to a force. The laws themselves, and the table
+// that selects them by name, live above the pair loop they instantiate (laws/ContactLawTable.hpp).
 #pragma once
 
 #include "contact/ContactGeometry.hpp"
@@ -17,7 +17,6 @@
 
 namespace dem {
 
-class Dict;
 struct PairSweep;
 /// A law's particle-pair loop with its evaluate() compiled in (see sim/PairSweep.hpp).
 using PairKernel = void (*)(PairSweep&);
@@ -56,24 +55,5 @@ class ContactLaw {
   protected:
     CommonContactParams common_;
 };
-
-/// What a law's constructor gets: its case-file block and the two materials.
-struct ContactLawInput {
-    const Dict& dict;
-    const Material& a;
-    const Material& b;
-    /// largest effective mass this pair will see: it overlaps most (stiffness-from-overlap)
-    double maxEffMass;
-    /// diameter the overlap target refers to (the largest particle of the pair)
-    double refDiameter;
-};
-
-using ContactLawFactory = std::function<std::unique_ptr<ContactLaw>(const ContactLawInput&)>;
-
-/// The registry: keyword -> factory, in one plain table.
-const std::vector<std::pair<std::string, ContactLawFactory>>& contactLawTable();
-
-/// Builds the law named by the block's 'model' key; an unknown name lists the valid ones.
-std::unique_ptr<ContactLaw> makeContactLaw(const ContactLawInput& in);
 
 } // namespace dem

@@ -29,7 +29,7 @@
 #pragma once
 
 #include "contact/ShapeContact.hpp"
-#include "walls/TriangleMesh.hpp"
+#include "mesh/TriangleMesh.hpp"
 
 #include <cstdint>
 

@@ -78,7 +78,4 @@ DEM_ALWAYS_INLINE void applyRollingResistance(const CommonContactParams& p,
     f.rollingTorque += -p.rollingFriction * g.effRadius * f.normalForce * (w / wm);
 }
 
-/// Reads the keys every law shares: restitution, friction, rollingFriction.
-CommonContactParams readCommonContactParams(const class Dict& d);
-
 } // namespace dem

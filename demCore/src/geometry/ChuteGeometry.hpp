@@ -3,7 +3,7 @@
 // landslides and run-out), both as triangles with normals facing the flow.
 #pragma once
 
-#include "walls/StlFile.hpp"
+#include "mesh/StlFile.hpp"
 
 #include <filesystem>
 #include <vector>

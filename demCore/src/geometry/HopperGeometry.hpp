@@ -5,7 +5,7 @@
 // outlet's centre is `outlet`. Normals face the material inside.
 #pragma once
 
-#include "walls/StlFile.hpp"
+#include "mesh/StlFile.hpp"
 
 #include <vector>
 

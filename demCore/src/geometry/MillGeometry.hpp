@@ -4,7 +4,7 @@
 // normals facing the charge, ready for a MeshWall or for writing as STL.
 #pragma once
 
-#include "walls/StlFile.hpp"
+#include "mesh/StlFile.hpp"
 
 #include <vector>
 

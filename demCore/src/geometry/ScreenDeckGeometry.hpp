@@ -10,7 +10,7 @@
 // pitches (deckLayout() gives the realised values).
 #pragma once
 
-#include "walls/StlFile.hpp"
+#include "mesh/StlFile.hpp"
 
 #include <vector>
 

@@ -4,13 +4,13 @@
 // nothing per triangle and the search grid never changes.
 //
 // Contacts are the local minima of the distance from a sphere's centre to the surface
-// (walls/TriangleMesh.hpp): one per face, edge or vertex touched, never two for one touch of a
+// (mesh/TriangleMesh.hpp): one per face, edge or vertex touched, never two for one touch of a
 // shared edge, and a contact's history follows it from triangle to triangle. A superquadric
 // touches each face, edge or vertex it presses into along that feature's least penetration
 // (contact/ShapeTriangleContact.hpp), with the same guarantees.
 #pragma once
 
-#include "walls/TriangleMesh.hpp"
+#include "mesh/TriangleMesh.hpp"
 #include "walls/Wall.hpp"
 
 namespace dem {

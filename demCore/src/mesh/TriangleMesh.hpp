@@ -19,7 +19,7 @@
 // plane to within kFlatAngle: such a feature is no contact of its own, its faces are).
 #pragma once
 
-#include "walls/StlFile.hpp"
+#include "mesh/StlFile.hpp"
 
 #include <array>
 #include <cstdint>

@@ -1,4 +1,4 @@
-#include "io/Restart.hpp"
+#include "output/Restart.hpp"
 
 #include "core/Error.hpp"
 #include "io/AtomicFile.hpp"

@@ -1,6 +1,6 @@
-#include "sim/Case.hpp"
+#include "case/Case.hpp"
 
-#include "contact/ContactLaw.hpp"
+#include "laws/ContactLawTable.hpp"
 #include "core/Error.hpp"
 #include "creation/Inlet.hpp"
 #include "creation/Outlet.hpp"
@@ -12,7 +12,8 @@
 #include "io/Dict.hpp"
 #include "io/NumberRows.hpp"
 #include "walls/MeshWall.hpp"
-#include "walls/StlFile.hpp"
+#include "mesh/StlFile.hpp"
+#include "walls/PrimitiveWalls.hpp"
 
 #include <iostream>
 #include <memory>

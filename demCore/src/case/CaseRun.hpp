@@ -5,9 +5,9 @@
 // last of them and the summary. Stopping on SIGINT/SIGTERM writes a restart first.
 #pragma once
 
-#include "io/Restart.hpp"
-#include "io/SnapshotWriter.hpp"
-#include "sim/Case.hpp"
+#include "output/Restart.hpp"
+#include "output/SnapshotWriter.hpp"
+#include "case/Case.hpp"
 
 #include <chrono>
 #include <cstdint>

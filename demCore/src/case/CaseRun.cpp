@@ -1,9 +1,9 @@
 // The run loop behind demRun: start or restart, step, write, report, stop cleanly on signals.
 #include "core/Error.hpp"
 #include "io/AtomicFile.hpp"
-#include "io/Restart.hpp"
-#include "io/SnapshotWriter.hpp"
-#include "sim/CaseRun.hpp"
+#include "output/Restart.hpp"
+#include "output/SnapshotWriter.hpp"
+#include "case/CaseRun.hpp"
 
 #include <atomic>
 #include <chrono>

@@ -1,4 +1,4 @@
-#include "contact/TangentialSpring.hpp"
+#include "laws/CommonContactParams.hpp"
 
 #include "io/Dict.hpp"
 

@@ -1,4 +1,4 @@
-#include "walls/TriangleMesh.hpp"
+#include "mesh/TriangleMesh.hpp"
 
 #include "core/Error.hpp"
 

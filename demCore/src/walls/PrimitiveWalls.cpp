@@ -1,4 +1,4 @@
-#include "walls/Wall.hpp"
+#include "walls/PrimitiveWalls.hpp"
 
 #include "walls/FlatTouchBatch.hpp"
 

@@ -9,7 +9,7 @@
 #pragma once
 
 #include "contact/ContactBatch.hpp"
-#include "contact/ContactLaw.hpp"
+#include "laws/ContactLawTable.hpp"
 
 namespace dem {
 

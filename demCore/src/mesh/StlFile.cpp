@@ -1,4 +1,4 @@
-#include "walls/StlFile.hpp"
+#include "mesh/StlFile.hpp"
 
 #include "core/Error.hpp"
 #include "io/AtomicFile.hpp"

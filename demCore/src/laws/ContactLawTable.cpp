@@ -1,7 +1,7 @@
 // The one place that lists the contact laws: add a line here for a new law.
-#include "contact/ContactLaw.hpp"
-#include "contact/HertzMindlin.hpp"
-#include "contact/LinearSpringDashpot.hpp"
+#include "laws/ContactLawTable.hpp"
+#include "laws/HertzMindlin.hpp"
+#include "laws/LinearSpringDashpot.hpp"
 #include "io/Dict.hpp"
 
 namespace dem {

@@ -1,7 +1,8 @@
-#include "contact/HertzMindlin.hpp"
+#include "laws/HertzMindlin.hpp"
 
 #include "contact/Restitution.hpp"
 #include "contact/TangentialSpring.hpp"
+#include "laws/CommonContactParams.hpp"
 #include "core/Error.hpp"
 #include "io/Dict.hpp"
 #include "sim/BatchedSphereSweep.hpp"

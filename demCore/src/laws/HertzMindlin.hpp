@@ -8,7 +8,7 @@
 #pragma once
 
 #include "contact/ContactBatch.hpp"
-#include "contact/ContactLaw.hpp"
+#include "laws/ContactLawTable.hpp"
 
 namespace dem {
 

@@ -1,4 +1,4 @@
-#include "io/SnapshotWriter.hpp"
+#include "output/SnapshotWriter.hpp"
 
 #include "core/Error.hpp"
 #include "io/AtomicFile.hpp"
