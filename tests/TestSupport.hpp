@@ -5,6 +5,7 @@
 #include "laws/LinearSpringDashpot.hpp"
 #include "creation/ParticleCreation.hpp"
 #include "geometry/MillGeometry.hpp"
+#include "motions/RotationMotion.hpp"
 #include "sim/Simulation.hpp"
 #include "walls/MeshWall.hpp"
 #include "walls/PrimitiveWalls.hpp"
@@ -130,10 +131,7 @@ inline void addTurningMill(dem::Simulation& s, double length, const dem::LifterS
     m.length = length;
     m.axis = dem::Vec3::UnitY();
     m.lifters = lifters;
-    dem::Motion mo;
-    mo.kind = dem::Motion::Kind::Rotation;
-    mo.axis = dem::Vec3::UnitY();
-    mo.omega = omega;
+    const dem::Motion mo = dem::rotationMotion(dem::Vec3::Zero(), dem::Vec3::UnitY(), omega);
     s.walls.push_back(
         std::make_unique<dem::MeshWall>("mill", 1, mo, dem::TriangleMesh(dem::millTriangles(m))));
 }

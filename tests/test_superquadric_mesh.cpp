@@ -16,6 +16,7 @@
 #include "walls/MeshWall.hpp"
 #include "mesh/StlFile.hpp"
 #include "mesh/TriangleMesh.hpp"
+#include "motions/RotationMotion.hpp"
 #include "walls/PrimitiveWalls.hpp"
 
 #include <gtest/gtest.h>
@@ -458,11 +459,7 @@ TEST(SuperquadricMesh, EdgesAndCornersOfACubeAsTheExactPenetration) {
     const TriangleMesh tm(tessellatedCube(L, nc));
     const auto nT = static_cast<std::int32_t>(tm.nTriangles());
     const auto nE = static_cast<std::int32_t>(tm.nEdges());
-    Motion turning;
-    turning.kind = Motion::Kind::Rotation;
-    turning.axis = Vec3(1, 2, 3).normalized();
-    turning.origin = Vec3(0.01, -0.02, 0.03);
-    turning.omega = 2.0;
+    const Motion turning = rotationMotion(Vec3(0.01, -0.02, 0.03), Vec3(1, 2, 3), 2.0);
     const MeshWall still("cube", 1, Motion{}, tm);
     MeshWall turned("cube", 1, turning, tm);
     turned.setTime(0.7);

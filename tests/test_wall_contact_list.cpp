@@ -2,6 +2,7 @@
 // The wall candidate list: no contact can start unseen between rebuilds, history follows its
 // particle by id through re-ordering, and walls whose shape moves are searched every step.
 #include "walls/WallContactList.hpp"
+#include "motions/RotationMotion.hpp"
 #include "walls/PrimitiveWalls.hpp"
 
 #include <gtest/gtest.h>
@@ -110,11 +111,7 @@ TEST(WallContactList, TiltingPlaneIsSearchedEveryStep) {
     // after the last rebuild must be found without one
     ParticleStore p;
     p.addSphere(1, 0, 0.001, 1000, Vec3(0.05, 0, 0.004)); // 3 mm above the floor at x = 0.05
-    Motion m;
-    m.kind = Motion::Kind::Rotation;
-    m.origin = Vec3::Zero();
-    m.axis = Vec3::UnitY();
-    m.omega = -1.0; // the +x side lifts
+    Motion m = rotationMotion(Vec3::Zero(), Vec3::UnitY(), -1.0); // the +x side lifts
     WallContactList::Walls walls;
     walls.push_back(std::make_unique<PlaneWall>("tilt", 1, m, Vec3::Zero(), Vec3::UnitZ()));
     ASSERT_TRUE(walls[0]->shapeMoves());

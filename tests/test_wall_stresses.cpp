@@ -33,9 +33,11 @@ double sumTimesArea(const std::vector<double>& field, const std::vector<double>&
     return s;
 }
 
-/// Starts f in dir as the run driver does: with a record at the start time.
-void begin(WallStressesFunction& f, const Simulation& sim, const fs::path& dir) {
+/// Starts f in dir as the run driver does: watching the contacts, with a record at the start
+/// time.
+void begin(WallStressesFunction& f, Simulation& sim, const fs::path& dir) {
     f.start(sim, dir);
+    sim.addObserver(f.contactObserver());
     f.maybeExecute(sim, true);
 }
 
@@ -73,7 +75,6 @@ TEST(WallStresses, RestingBedLoadsItsFloorWithItsWeight) {
     fillRegion(s->particles, req, rng, "test");
     s->dt = s->minCollisionTime(1.0) / 20.0;
     s->skin = 0.0005;
-    s->recordWallSamples = true;
     s->initialise();
 
     const fs::path dir = demtest::freshDir("wallStresses_bed");
@@ -123,8 +124,7 @@ TEST(WallStresses, BounceDissipatesWhatRestitutionTakesOnTheTrianglesItHits) {
         s->particles.v[0] = Vec3(0, 0, -v0);
         s->dt = s->minCollisionTime(1.0) / 50.0;
         s->skin = 0.001;
-        s->recordWallSamples = true;
-        s->initialise();
+            s->initialise();
         const fs::path dir = demtest::freshDir("wallStresses_bounce");
         auto f = stressFunction("{type: wallStresses, interval: 0.01}");
         begin(f, *s, dir);
@@ -157,7 +157,6 @@ TEST(WallStresses, SlidingSphereShearPowerIsFrictionTimesSlipSpeed) {
     // energy dissipated by T is mu m g cos * 1/2 g (sin - 7/2 mu cos) T^2
     const double theta = 20.0 * kPi / 180.0, mu = 0.05, g = 9.81, T = 0.1;
     auto s = demtest::incline(true, theta, mu, 0.002);
-    s->recordWallSamples = true;
     s->initialise();
     const fs::path dir = demtest::freshDir("wallStresses_slide");
     auto f = stressFunction("{type: wallStresses, interval: 0.05}");

@@ -83,8 +83,11 @@ void CaseRun::start() {
         e->start(sim, c.dir);
     }
     snaps.start(opt.restart, sim.time());
-    for (auto& f : rc.functions)
+    for (auto& f : rc.functions) {
         f->start(sim, c.dir);
+        // analyses that watch the contacts see every step from the next one on
+        if (ContactObserver* o = f->contactObserver()) sim.addObserver(o);
+    }
     if (!opt.restart) {
         snaps.write(sim.particles, sim.time(), sim.stepCount());
         for (auto& f : rc.functions)
@@ -186,6 +189,7 @@ bool CaseRun::advanceTo(double tEnd) {
         if (const int sig = opt.stopOnSignal ? stopSignal() : 0) {
             saveRestart();
             snaps.write(sim.particles, t, sim.stepCount());
+            sim.closeCollisions();
             for (auto& f : rc.functions)
                 f->end(sim);
             log << "\nStopped by signal " << sig << " at time " << t
@@ -202,6 +206,7 @@ int CaseRun::finish() {
 
     snaps.write(sim.particles, sim.time(), sim.stepCount());
     saveRestart();
+    sim.closeCollisions();
     for (auto& f : rc.functions)
         f->end(sim);
 

@@ -1,6 +1,8 @@
 // Analysis objects named in the case's `functions` block, OpenFOAM style: each writes its own
 // time series to postProcessing/<name>/<startTime>/<file>.dat (whitespace columns, '#' header).
-// A new one is one new file plus a line in functionObjectTable() (FunctionObject.cpp).
+// One that needs every contact of a step is also a ContactObserver (sim/ContactEvents.hpp) and
+// returns itself from contactObserver(): the run registers it with the engine. A new one is one
+// new file plus one row in FunctionObjectTable.cpp.
 #pragma once
 
 #include <filesystem>
@@ -13,6 +15,7 @@
 
 namespace dem {
 
+class ContactObserver;
 class Dict;
 class Simulation;
 
@@ -27,8 +30,12 @@ class FunctionObject {
     /// Called after every step; acts when its interval has passed.
     void maybeExecute(const Simulation& sim, bool force = false);
     virtual void end(const Simulation& sim) { maybeExecute(sim, true); }
-    /// True for functions that read Simulation::wallSamples() (the driver then collects them).
-    virtual bool needsWallSamples() const { return false; }
+    /// Itself, for a function that watches the contacts (the run registers it with the engine
+    /// before the first step); nullptr for the others.
+    virtual ContactObserver* contactObserver() { return nullptr; }
+    /// True for a function that reads the energy books (Simulation::energy): the engine keeps
+    /// them only then (a second pass over the contacts).
+    virtual bool needsEnergyBooks() const { return false; }
 
   protected:
     /// Called after every step before the interval test (for running sums; default nothing).
@@ -43,27 +50,6 @@ class FunctionObject {
     std::string name_;
     double interval_ = 0.0; ///< simulated seconds between records (0: every step)
     double lastTime_ = -1e300;
-};
-
-using FunctionObjectFactory =
-    std::function<std::unique_ptr<FunctionObject>(const std::string& name, const Dict& d)>;
-const std::vector<std::pair<std::string, FunctionObjectFactory>>& functionObjectTable();
-/// Builds the function object named by the block's 'type' key.
-std::unique_ptr<FunctionObject> makeFunctionObject(const std::string& name, const Dict& d);
-
-/// postProcessing/energy: kinetic (translational, rotational), potential, elastic energy,
-/// cumulative dissipation by normal damping, tangential damping, friction and rolling, work of
-/// moving walls, their balance, contact count and overlaps (% of diameter).
-class EnergyFunction final : public FunctionObject {
-  public:
-    EnergyFunction(const std::string& name, const Dict& d);
-    void start(const Simulation& sim, const std::filesystem::path& caseDir) override;
-
-  protected:
-    void execute(const Simulation& sim) override;
-
-  private:
-    std::ofstream out_;
 };
 
 } // namespace dem

@@ -145,4 +145,8 @@ void HeapAngleFunction::execute(const Simulation& sim) {
     out_.flush();
 }
 
+std::unique_ptr<FunctionObject> makeHeapAngleFunction(const std::string& name, const Dict& d) {
+    return std::make_unique<HeapAngleFunction>(name, d);
+}
+
 } // namespace dem

@@ -43,4 +43,8 @@ void TrackParticlesFunction::execute(const Simulation& sim) {
     }
 }
 
+std::unique_ptr<FunctionObject> makeTrackParticlesFunction(const std::string& name, const Dict& d) {
+    return std::make_unique<TrackParticlesFunction>(name, d);
+}
+
 } // namespace dem

@@ -62,4 +62,8 @@ void WallForcesFunction::execute(const Simulation& sim) {
     timeAtLine_ = sim.time();
 }
 
+std::unique_ptr<FunctionObject> makeWallForcesFunction(const std::string& name, const Dict& d) {
+    return std::make_unique<WallForcesFunction>(name, d);
+}
+
 } // namespace dem

@@ -14,6 +14,17 @@ namespace dem {
 
 namespace fs = std::filesystem;
 
+namespace {
+/// "name (kind), ..." of every wall (a generated mesh is of kind mesh too): no list of the
+/// wall types that make meshes is kept here to go stale.
+std::string wallList(const Simulation& sim) {
+    std::string s;
+    for (const auto& w : sim.walls)
+        s += (s.empty() ? "" : ", ") + w->name() + " (" + w->kind() + ")";
+    return s.empty() ? "none" : s;
+}
+} // namespace
+
 WallStressesFunction::WallStressesFunction(const std::string& name, const Dict& d)
     : FunctionObject(name, d) {
     if (d.has("walls")) names_ = d.getStringList("walls");
@@ -27,16 +38,16 @@ void WallStressesFunction::start(const Simulation& sim, const fs::path& caseDir)
             if (dynamic_cast<const MeshWall*>(sim.walls[w].get())) chosen.push_back(w);
         if (chosen.empty())
             throw CaseError("function '" + name_ +
-                            "': no triangle-mesh wall (mesh, mill, hopper, screenDeck, chute, "
-                            "terrain) to take stresses on");
+                            "': no triangle-mesh wall to take stresses on (this case's walls: " +
+                            wallList(sim) + ")");
     } else {
         for (const std::string& n : names_) {
             const std::size_t w = wallNamed(sim, n);
             if (!dynamic_cast<const MeshWall*>(sim.walls[w].get()))
                 throw CaseError("function '" + name_ + "': wall '" + n + "' is a " +
                                 sim.walls[w]->kind() +
-                                " wall; wallStresses needs a triangle-mesh wall (mesh, mill, "
-                                "hopper, screenDeck, chute, terrain)");
+                                " wall; wallStresses needs a triangle-mesh wall (this case's "
+                                "walls: " + wallList(sim) + ")");
             chosen.push_back(w);
         }
     }
@@ -62,22 +73,30 @@ void WallStressesFunction::start(const Simulation& sim, const fs::path& caseDir)
     timeAtRecord_ = sim.time();
 }
 
-void WallStressesFunction::everyStep(const Simulation& sim) {
+void WallStressesFunction::contacts(const Simulation& sim, const std::vector<ContactEvent>& events) {
+    if (slot_.empty()) return; // not started
     const double dt = sim.dt;
-    for (const Simulation::WallSample& s : sim.wallSamples()) {
+    for (const ContactEvent& s : events) {
+        if (s.wall < 0) continue;
         const int k = slot_[static_cast<std::size_t>(s.wall)];
         if (k < 0) continue;
         Tally& t = walls_[static_cast<std::size_t>(k)];
         const auto e = static_cast<std::size_t>(s.facet);
-        const double fn = s.force.dot(s.normal);
+        const Vec3 force = -s.force; // on the wall
+        const double fn = force.dot(s.normal);
         t.fn[e] -= dt * fn;
-        t.ft[e] += dt * (s.force - fn * s.normal).norm();
+        t.ft[e] += dt * (force - fn * s.normal).norm();
         for (int c = 0; c < 3; ++c)
-            t.f[3 * e + c] += dt * s.force[c];
-        t.eImpact[e] += dt * s.impactPower;
-        t.eShear[e] += dt * s.shearPower;
-        t.eImpactAll[e] += dt * s.impactPower;
-        t.eShearAll[e] += dt * s.shearPower;
+            t.f[3 * e + c] += dt * force[c];
+        // the rates of dissipation: by the normal dashpot (impact), and by the tangential
+        // dashpot and sliding (shear, abrasion), with the step's end velocities
+        const double impactPower = -s.normalDamping.dot(s.velocity);
+        const double shearPower =
+            -(s.tangentialDamping + s.friction).dot(s.velocity) + s.slip / dt;
+        t.eImpact[e] += dt * impactPower;
+        t.eShear[e] += dt * shearPower;
+        t.eImpactAll[e] += dt * impactPower;
+        t.eShearAll[e] += dt * shearPower;
         t.contacts[e] += dt;
     }
 }
@@ -181,6 +200,10 @@ void WallStressesFunction::writeIndex(const Tally& t, const std::string& wallNam
     }
     x << "  </Grid>\n </Domain>\n</Xdmf>\n";
     writeFileAtomically(dir_ / (wallName + ".xdmf"), x.str());
+}
+
+std::unique_ptr<FunctionObject> makeWallStressesFunction(const std::string& name, const Dict& d) {
+    return std::make_unique<WallStressesFunction>(name, d);
 }
 
 } // namespace dem

@@ -21,16 +21,20 @@
 #pragma once
 
 #include "functions/FunctionObject.hpp"
+#include "sim/ContactEvents.hpp"
 
 #include <vector>
 
 namespace dem {
 
-class WallStressesFunction final : public FunctionObject {
+class WallStressesFunction final : public FunctionObject, public ContactObserver {
   public:
     WallStressesFunction(const std::string& name, const Dict& d);
     void start(const Simulation& sim, const std::filesystem::path& caseDir) override;
-    bool needsWallSamples() const override { return true; }
+    ContactObserver* contactObserver() override { return this; }
+    bool wantsPairContacts() const override { return false; }
+    /// books each wall contact of the step on its triangle
+    void contacts(const Simulation& sim, const std::vector<ContactEvent>& events) override;
 
     /// Per-triangle fields of one wall, as last written (for tests and plots).
     struct Fields {
@@ -41,7 +45,6 @@ class WallStressesFunction final : public FunctionObject {
     std::size_t wallIndex(std::size_t k) const { return walls_[k].wall; }
 
   protected:
-    void everyStep(const Simulation& sim) override;
     void execute(const Simulation& sim) override;
 
   private:

@@ -23,6 +23,7 @@
 #include "core/BatchIsa.hpp"
 #include "neighbour/NeighbourList.hpp"
 #include "particles/ParticleStore.hpp"
+#include "sim/ContactStats.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -34,75 +35,6 @@
 
 namespace dem {
 
-/// Contact statistics of one step (particle-particle and particle-wall).
-struct ContactStats {
-    std::size_t contacts = 0; ///< particle-particle and particle-wall
-    std::size_t wallContacts = 0;
-    double meanOverlap = 0.0; ///< mean of overlap / smaller (volume-equivalent) diameter
-    double maxOverlap = 0.0;
-    double elasticEnergy = 0.0; ///< stored in all springs
-    // narrow phase of pairs with a non-spherical particle (bounding spheres overlapping)
-    std::size_t shapePairs = 0;       ///< pairs examined
-    std::size_t shapeSkipped = 0;     ///< pairs known to be still apart, not examined
-    std::size_t shapeEvaluations = 0; ///< support-function evaluations they took
-    std::size_t shapeFallbacks = 0;   ///< pairs where Newton stalled and the fallback ran
-    std::size_t shapeUnresolved = 0;  ///< pairs where neither converged
-
-    /// Adds another thread's counts (the overlap mean is summed; divide once at the end).
-    void add(const ContactStats& c) {
-        contacts += c.contacts;
-        wallContacts += c.wallContacts;
-        meanOverlap += c.meanOverlap;
-        maxOverlap = std::max(maxOverlap, c.maxOverlap);
-        elasticEnergy += c.elasticEnergy;
-        shapePairs += c.shapePairs;
-        shapeSkipped += c.shapeSkipped;
-        shapeEvaluations += c.shapeEvaluations;
-        shapeFallbacks += c.shapeFallbacks;
-        shapeUnresolved += c.shapeUnresolved;
-    }
-};
-
-/// What the energy books need of one contact: its bodies, arms and dissipative force parts.
-struct ContactRecord {
-    std::uint32_t i;
-    std::int32_t j;  ///< particle index, or -1 - wall index for a wall
-    Vec3 armI, armJ; ///< centre to contact point
-    Vec3 force;      ///< total on i
-    Vec3 normalDamping, tangentialDamping, friction, rollingTorque;
-};
-
-/// One thread's statistics and energy records of the step.
-struct ContactCounter {
-    ContactStats stats;
-    double slip = 0.0; ///< spring energy released while sliding, J
-    std::vector<ContactRecord> records;
-
-    void clear() {
-        stats = ContactStats{};
-        slip = 0.0;
-        records.clear();
-    }
-    /// One contact: its overlap over the smaller diameter and the energy in its springs.
-    void count(double overlapFrac, double elasticEnergy) {
-        ++stats.contacts;
-        stats.meanOverlap += overlapFrac;
-        stats.maxOverlap = std::max(stats.maxOverlap, overlapFrac);
-        stats.elasticEnergy += elasticEnergy;
-    }
-    void count(double overlapFrac, const ContactForce& f) { count(overlapFrac, f.elasticEnergy); }
-    void book(const ContactForce& f, const ContactRecord& r) {
-        slip += f.slipDissipation;
-        records.push_back(r);
-    }
-    void countShape(const ShapeContact& c) {
-        ++stats.shapePairs;
-        stats.shapeEvaluations += static_cast<std::size_t>(c.iterations);
-        stats.shapeFallbacks += c.fellBack;
-        stats.shapeUnresolved += c.unresolved;
-    }
-};
-
 /// Everything one thread's share of the pair loop reads and writes.
 struct PairSweep {
     const ParticleStore& p;
@@ -112,7 +44,7 @@ struct PairSweep {
     const ContactLaw* const* lawOfTypes; ///< [type_i * nTypes + type_j]
     int nTypes;
     double dt;
-    bool energy; ///< keep records for the energy books
+    bool energy; ///< keep a record of each contact (energy books, contact events)
     Vec3* force; ///< the particles' loads (a block adds its own rows' here, see BlockTarget)
     Vec3* torque;
     ContactCounter& counter;
@@ -337,7 +269,8 @@ template <class Law, bool Energy> void flushShapes(PairSweep& s, PendingShapes<L
         s.counter.count(g.overlap / (2.0 * std::min(rei, rej)), f);
         if constexpr (Energy)
             s.counter.book(f, {i, static_cast<std::int32_t>(j), ai, aj, f.force, f.normalDamping,
-                               f.tangentialDamping, f.friction, f.rollingTorque});
+                               f.tangentialDamping, f.friction, f.rollingTorque, c.normal,
+                               c.overlap, -1});
     }
     if constexpr (kLanes) runShapeLaw(s, lanes);
     pend.n = 0;
@@ -440,7 +373,7 @@ void sweepRows(PairSweep& s, std::size_t begin, std::size_t end) {
                     s.counter.book(f, {static_cast<std::uint32_t>(i), static_cast<std::int32_t>(j),
                                        Vec3(-ai * g.normal), Vec3(aj * g.normal), f.force,
                                        f.normalDamping, f.tangentialDamping, f.friction,
-                                       f.rollingTorque});
+                                       f.rollingTorque, g.normal, g.overlap, -1});
             }
         }
         F[i] += Fi; // a row of this block: no other block writes there

@@ -1,7 +1,13 @@
 // The DEM driver: owns the state and advances it one step at a time.
 //
-//   kick-drift (v += dt/2 F/m, x += dt v) -> walls to t+dt -> body forces -> neighbour list
-//   -> particle and wall contacts -> kick (v += dt/2 F/m) -> energy bookkeeping
+//   kick-drift (v += dt/2 F/m, x += dt v) -> walls to t+dt -> inlets, outlets -> body forces
+//   -> neighbour list -> particle and wall contacts -> kick (v += dt/2 F/m) -> energy books
+//   -> contact events to the observers
+//
+// The engine knows no case file and no analysis: the case layer (case/) builds it, analyses
+// watch it through ContactObserver (sim/ContactEvents.hpp). Its parts, one file each:
+// Simulation.cpp (set-up, the force evaluation), Integrator.cpp (the step), PairContacts.cpp,
+// WallContacts.cpp, EnergyBooks.cpp, ContactEvents.cpp.
 //
 // Velocity Verlet is second order and time-reversible; damping forces see the half-step
 // velocity. The dissipated work of every dashpot and friction force is booked with the
@@ -11,6 +17,9 @@
 #include "contact/ContactLaw.hpp"
 #include "neighbour/NeighbourList.hpp"
 #include "particles/ParticleStore.hpp"
+#include "sim/CollisionTracker.hpp"
+#include "sim/ContactEvents.hpp"
+#include "sim/ContactStats.hpp"
 #include "sim/PairSweep.hpp"
 #include "sim/ParticleExchange.hpp"
 #include "walls/Wall.hpp"
@@ -124,24 +133,16 @@ class Simulation {
     const std::vector<Vec3>& wallForces() const { return wallForce_; }
     const std::vector<Vec3>& wallTorques() const { return wallTorque_; }
 
-    /// Loads of every wall contact of the last step, for per-area statistics (wallStresses).
-    /// Collected only while recordWallSamples is set (costs a copy per wall contact).
-    struct WallSample {
-        std::int32_t wall, facet; ///< facet: WallTouch::facet, or the element when it is -1
-        std::uint32_t particle;
-        Vec3 arm;    ///< contact point - particle centre
-        Vec3 normal; ///< unit, from the wall into the particle
-        Vec3 force;  ///< on the wall
-        /// Rates of dissipation, W: by the normal dashpot (impact), and by the tangential
-        /// dashpot and sliding (shear, abrasion). Taken with the step's end velocities, as the
-        /// energy function books them, so over a wall they sum to its normal and tangential
-        /// columns.
-        double impactPower = 0.0, shearPower = 0.0;
-        Vec3 normalDamping, tangentialLoss; ///< the dissipative force parts on the particle
-        double slipDissipation;             ///< spring energy released by sliding, J
-    };
-    bool recordWallSamples = false;
-    const std::vector<WallSample>& wallSamples() const { return wallSamples_; }
+    /// Registers an analysis that watches every contact of each step (ContactEvents.hpp); the
+    /// caller keeps it alive while it is registered. The engine keeps the records it needs
+    /// only while some observer (or the energy books) reads them.
+    void addObserver(ContactObserver* o);
+    void removeObserver(ContactObserver* o);
+    /// Ends the collisions still open (the end of a run) and hands them to the observers that
+    /// follow collisions.
+    void closeCollisions();
+    /// the contacts of the last step, as the observers got them (empty without observers)
+    const std::vector<ContactEvent>& contactEvents() const { return events_; }
 
     std::mt19937_64& rng() { return rng_; }
     const std::mt19937_64& rng() const { return rng_; }
@@ -173,9 +174,9 @@ class Simulation {
     void advanceHintTravel();
     void pairContacts();
     void wallContacts();
-    /// The dissipation rates of the wall samples, once the velocities are synchronised.
-    void rateWallSamples();
     void bookEnergy();
+    /// The step's contact events to the observers, once the velocities are synchronised.
+    void publishContacts();
     void bookRecords(const std::vector<ContactRecord>& records, EnergyTally& t) const;
     PairKernel pairKernel() const;
     /// the laws by type pair as plain pointers, and the pair loop for them: set up on the first
@@ -189,7 +190,6 @@ class Simulation {
     /// per-thread scratch of the contact loops
     struct ThreadLocal {
         std::vector<Vec3> wallForce, wallTorque;
-        std::vector<WallSample> wallSamples;
         ContactCounter counter;
     };
     std::vector<ThreadLocal> threadLocal_;
@@ -205,7 +205,12 @@ class Simulation {
     NeighbourList nlist_;
     WallContactList wallList_;
     std::vector<Vec3> wallForce_, wallTorque_;
-    std::vector<WallSample> wallSamples_;
+    /// whether this step's contact loops keep records (computeForces decides)
+    bool pairRecords_ = false, wallRecords_ = false;
+    std::vector<ContactObserver*> observers_;
+    std::vector<ContactEvent> events_;
+    CollisionTracker collisions_;
+    std::vector<Collision> ended_;
     EnergyTally tally_;
     ContactStats stats_;
     double time_ = 0.0;

@@ -1,0 +1,36 @@
+// The one place that lists the function objects: add a row here for a new one.
+#include "functions/FunctionObjectTable.hpp"
+
+#include "io/Dict.hpp"
+
+namespace dem {
+
+std::unique_ptr<FunctionObject> makeEnergyFunction(const std::string& name, const Dict& d);
+std::unique_ptr<FunctionObject> makeHeapAngleFunction(const std::string& name, const Dict& d);
+std::unique_ptr<FunctionObject> makeWallForcesFunction(const std::string& name, const Dict& d);
+std::unique_ptr<FunctionObject> makeTrackParticlesFunction(const std::string& name,
+                                                           const Dict& d);
+std::unique_ptr<FunctionObject> makeWallStressesFunction(const std::string& name, const Dict& d);
+
+const std::vector<FunctionObjectType>& functionObjectTable() {
+    static const std::vector<FunctionObjectType> table = {
+        {"energy", &makeEnergyFunction},
+        {"heapAngle", &makeHeapAngleFunction},
+        {"wallForces", &makeWallForcesFunction},
+        {"trackParticles", &makeTrackParticlesFunction},
+        {"wallStresses", &makeWallStressesFunction},
+    };
+    return table;
+}
+
+std::unique_ptr<FunctionObject> makeFunctionObject(const std::string& name, const Dict& d) {
+    std::vector<std::string> names;
+    for (const FunctionObjectType& t : functionObjectTable())
+        names.push_back(t.name);
+    const std::string type = d.getChoice("type", names);
+    for (const FunctionObjectType& t : functionObjectTable())
+        if (type == t.name) return t.make(name, d);
+    return nullptr; // unreachable: getChoice refused unknown names
+}
+
+} // namespace dem

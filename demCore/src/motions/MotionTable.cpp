@@ -1,0 +1,43 @@
+// The one place that lists the wall motions: add a row here for a new one.
+#include "motions/MotionTable.hpp"
+
+#include "io/Dict.hpp"
+
+namespace dem {
+
+Motion readStaticMotion(const MotionInput& in);
+Motion readRotationMotion(const MotionInput& in);
+Motion readVibrationMotion(const MotionInput& in);
+Motion readTranslationMotion(const MotionInput& in);
+Motion readTableMotion(const MotionInput& in);
+
+const std::vector<MotionType>& motionTable() {
+    static const std::vector<MotionType> table = {
+        {"static", &readStaticMotion, true},
+        {"rotation", &readRotationMotion, true},
+        {"vibration", &readVibrationMotion, false},
+        {"translation", &readTranslationMotion, false},
+        {"table", &readTableMotion, false},
+    };
+    return table;
+}
+
+Motion readWallMotion(const MotionInput& in) {
+    if (!in.dict.has("motion")) return Motion{};
+    const Dict d = in.dict.sub("motion");
+    std::vector<std::string> names;
+    for (const MotionType& t : motionTable())
+        if (!in.ownAxisOnly || t.aboutOwnAxis) names.push_back(t.name);
+    const std::string type = d.getChoice("type", names);
+    for (const MotionType& t : motionTable())
+        if (type == t.name) {
+            const Motion m = t.read(MotionInput{d, in.origin, in.axis, in.drumRadius,
+                                                in.meanRadius, in.gravity, in.ownAxisOnly,
+                                                in.caseDir});
+            d.rejectUnknown();
+            return m;
+        }
+    return Motion{}; // unreachable: getChoice refused unknown names
+}
+
+} // namespace dem

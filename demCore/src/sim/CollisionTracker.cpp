@@ -1,0 +1,70 @@
+#include "sim/CollisionTracker.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+
+namespace dem {
+
+namespace {
+void sortCollisions(std::vector<Collision>& v, std::size_t from) {
+    std::sort(v.begin() + static_cast<std::ptrdiff_t>(from), v.end(),
+              [](const Collision& x, const Collision& y) {
+                  return std::tie(x.idI, x.idJ, x.wall) < std::tie(y.idI, y.idJ, y.wall);
+              });
+}
+} // namespace
+
+void CollisionTracker::add(const std::vector<ContactEvent>& events, double t, double dt,
+                           std::uint64_t step, std::vector<Collision>& ended) {
+    for (const ContactEvent& e : events) {
+        const bool flip = e.wall < 0 && e.idJ < e.idI;
+        const Key key{flip ? e.idJ : e.idI, flip ? e.idI : e.idJ, e.wall};
+        auto [it, fresh] = open_.try_emplace(key);
+        Open& o = it->second;
+        Collision& c = o.c;
+        if (fresh) {
+            c.idI = key.a, c.idJ = key.b, c.wall = e.wall;
+            c.materialI = flip ? e.materialJ : e.materialI;
+            c.materialJ = flip ? e.materialI : e.materialJ;
+            c.start = t;
+            c.impactSpeed = std::max(0.0, -e.normalSpeed());
+            c.tangentialSpeed = e.tangentialVelocity().norm();
+            c.firstPoint = e.point;
+        }
+        if (fresh || o.lastStep != step) {
+            o.lastStep = step;
+            o.stepNormalForce = 0.0;
+            ++c.steps;
+            c.end = t;
+        }
+        const double fn = e.normalForce();
+        o.stepNormalForce += fn;
+        c.peakNormalForce = std::max(c.peakNormalForce, o.stepNormalForce);
+        c.normalImpulse += dt * fn;
+        c.normalDamping += e.normalDampingEnergy(dt);
+        c.tangentialDamping += e.tangentialDampingEnergy(dt);
+        c.friction += e.frictionEnergy(dt);
+        c.rolling += e.rollingEnergy(dt);
+    }
+    const std::size_t from = ended.size();
+    for (auto it = open_.begin(); it != open_.end();) {
+        if (it->second.lastStep != step) {
+            ended.push_back(it->second.c);
+            it = open_.erase(it);
+        } else {
+            ++it;
+        }
+    }
+    sortCollisions(ended, from);
+}
+
+void CollisionTracker::closeAll(std::vector<Collision>& ended) {
+    const std::size_t from = ended.size();
+    for (const auto& [key, o] : open_)
+        ended.push_back(o.c);
+    open_.clear();
+    sortCollisions(ended, from);
+}
+
+} // namespace dem

@@ -1,0 +1,79 @@
+// The contact events of a step (sim/ContactEvents.hpp): the records the contact loops kept,
+// turned into events with the step's end velocities, handed to every observer, and fed to the
+// collision tracker for those that follow collisions.
+#include "sim/Simulation.hpp"
+
+#include <algorithm>
+
+namespace dem {
+
+void Simulation::addObserver(ContactObserver* o) {
+    if (o && std::find(observers_.begin(), observers_.end(), o) == observers_.end())
+        observers_.push_back(o);
+}
+
+void Simulation::removeObserver(ContactObserver* o) {
+    observers_.erase(std::remove(observers_.begin(), observers_.end(), o), observers_.end());
+}
+
+void Simulation::publishContacts() {
+    const ParticleStore& p = particles;
+    events_.clear();
+    for (const ThreadLocal& tl : threadLocal_)
+        for (const ContactRecord& r : tl.counter.records) {
+            ContactEvent e;
+            e.i = r.i;
+            e.idI = p.id[r.i];
+            e.materialI = p.type[r.i];
+            e.point = p.x[r.i] + r.armI;
+            e.normal = r.normal;
+            e.overlap = r.overlap;
+            e.force = r.force;
+            e.rollingTorque = r.rollingTorque;
+            e.normalDamping = r.normalDamping;
+            e.tangentialDamping = r.tangentialDamping;
+            e.friction = r.friction;
+            e.slip = r.slip;
+            // the relative motion as the energy books take it (EnergyBooks.cpp)
+            Vec3 vRel = p.v[r.i] + p.omega[r.i].cross(r.armI);
+            Vec3 wRel = p.omega[r.i];
+            if (r.j >= 0) {
+                e.j = r.j;
+                e.idJ = p.id[static_cast<std::size_t>(r.j)];
+                e.materialJ = p.type[static_cast<std::size_t>(r.j)];
+                vRel -= p.v[r.j] + p.omega[r.j].cross(r.armJ);
+                wRel -= p.omega[r.j];
+            } else {
+                const Wall& wall = *walls[static_cast<std::size_t>(-1 - r.j)];
+                e.wall = -1 - r.j;
+                e.facet = r.facet;
+                e.materialJ = wall.material();
+                vRel -= wall.surfaceVelocity(e.point);
+                wRel -= wall.angularVelocity();
+            }
+            e.velocity = vRel;
+            e.angularVelocity = wRel;
+            events_.push_back(e);
+        }
+    bool collisions = false;
+    for (ContactObserver* o : observers_) {
+        o->contacts(*this, events_);
+        collisions = collisions || o->wantsCollisions();
+    }
+    if (!collisions) return;
+    ended_.clear();
+    collisions_.add(events_, time_, dt, step_, ended_);
+    if (ended_.empty()) return;
+    for (ContactObserver* o : observers_)
+        if (o->wantsCollisions()) o->collisionsEnded(*this, ended_);
+}
+
+void Simulation::closeCollisions() {
+    ended_.clear();
+    collisions_.closeAll(ended_);
+    if (ended_.empty()) return;
+    for (ContactObserver* o : observers_)
+        if (o->wantsCollisions()) o->collisionsEnded(*this, ended_);
+}
+
+} // namespace dem

@@ -1,0 +1,75 @@
+// The energy books (Simulation::bookEnergy, energy()): the work of every dissipative force part
+// over the step, with the step's synchronised velocities, so that the budget closes.
+#include "sim/Simulation.hpp"
+
+#include <omp.h>
+
+namespace dem {
+
+void Simulation::bookRecords(const std::vector<ContactRecord>& records, EnergyTally& t) const {
+    const ParticleStore& p = particles;
+    for (const ContactRecord& r : records) {
+        Vec3 vRel = p.v[r.i] + p.omega[r.i].cross(r.armI);
+        Vec3 wRel = p.omega[r.i];
+        if (r.j >= 0) {
+            vRel -= p.v[r.j] + p.omega[r.j].cross(r.armJ);
+            wRel -= p.omega[r.j];
+        } else {
+            const Wall& wall = *walls[-1 - r.j];
+            const Vec3 vw = wall.surfaceVelocity(p.x[r.i] + r.armI);
+            const Vec3 ww = wall.angularVelocity();
+            vRel -= vw;
+            wRel -= ww;
+            t.wallWork += dt * (r.force.dot(vw) + r.rollingTorque.dot(ww));
+        }
+        t.normalDamping -= dt * r.normalDamping.dot(vRel);
+        t.tangentialDamping -= dt * r.tangentialDamping.dot(vRel);
+        t.friction -= dt * r.friction.dot(vRel);
+        t.rolling -= dt * r.rollingTorque.dot(wRel);
+    }
+}
+
+void Simulation::bookEnergy() {
+    // Work of each force part over the step, with the synchronised velocities v(n): with
+    // velocity Verlet, sum_n dt F(n).v(n) equals the kinetic energy change exactly (up to
+    // terms that vanish when no contact is active at the ends), so the budget closes.
+    // Each thread books the pair contacts it evaluated; partial sums are added in thread order.
+    const int nThreads = static_cast<int>(threadLocal_.size());
+    std::vector<EnergyTally> partial(nThreads);
+#pragma omp parallel for schedule(static, 1) num_threads(nThreads)
+    for (int t = 0; t < nThreads; ++t)
+        bookRecords(threadLocal_[t].counter.records, partial[t]);
+    for (const EnergyTally& e : partial) {
+        tally_.normalDamping += e.normalDamping;
+        tally_.tangentialDamping += e.tangentialDamping;
+        tally_.friction += e.friction;
+        tally_.rolling += e.rolling;
+        tally_.wallWork += e.wallWork;
+    }
+}
+
+double Simulation::rotationalEnergy(std::size_t i) const {
+    const ParticleStore& p = particles;
+    if (p.isSphere(i)) return 0.5 / p.invInertia[i] * p.omega[i].squaredNorm();
+    const Vec3 wb = p.q[i].conjugate() * p.omega[i];
+    return 0.5 * wb.dot(p.principalInertia(i).cwiseProduct(wb));
+}
+
+double Simulation::mechanicalEnergy(std::size_t i) const {
+    const ParticleStore& p = particles;
+    return 0.5 * p.mass[i] * p.v[i].squaredNorm() + rotationalEnergy(i) -
+           p.mass[i] * gravity.dot(p.x[i]);
+}
+
+EnergyBudget Simulation::energy() const {
+    EnergyBudget b{0, 0, 0, stats_.elasticEnergy, tally_};
+    const ParticleStore& p = particles;
+    for (std::size_t i = 0; i < p.nOwned(); ++i) {
+        b.translational += 0.5 * p.mass[i] * p.v[i].squaredNorm();
+        b.rotational += rotationalEnergy(i);
+        b.potential -= p.mass[i] * gravity.dot(p.x[i]);
+    }
+    return b;
+}
+
+} // namespace dem
