@@ -25,7 +25,8 @@ foreach(src ${DEM_TEST_SOURCES})
     target_compile_definitions(${name} PRIVATE DEM_FOAM_EXE="$<TARGET_FILE:demFoam>")
     add_dependencies(${name} demFoam)
   endif()
-  # a test that cannot run here (no ParaView, no OpenFOAM) shows as skipped, with its reason
+  # a skipped test shows as skipped, with its reason: one the hardware cannot run, or (only
+  # under DEM_ALLOW_MISSING=1) one whose dependency is missing; else that fails (DEM_REQUIRE)
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60
                        SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endforeach()

@@ -1,6 +1,6 @@
 // Helpers of the coupled tests (label `coupled`): copy an OpenFOAM case, edit its files, run
 // OpenFOAM's tools and demFoam in it, read postProcessing columns. Without demFoam (OpenFOAM
-// or its headers missing) the tests skip, saying why.
+// or its headers missing) the tests fail, saying why, or skip when asked to (DEM_REQUIRE).
 #pragma once
 
 #include "TestSupport.hpp"
@@ -16,12 +16,14 @@
 
 namespace demtest {
 
+// Without demFoam (OpenFOAM or its prepared headers missing, or configured off) a coupled test
+// fails saying why; it skips only under DEM_ALLOW_MISSING=1 (TestSupport.hpp, DEM_REQUIRE).
 #ifdef DEM_FOAM_EXE
 #define DEM_REQUIRE_DEMFOAM() (void)0
 #else
 #define DEM_REQUIRE_DEMFOAM()                                                                      \
-    GTEST_SKIP() << "demFoam was not built: " << DEM_OPENFOAM_REASON                               \
-                 << " (Alltest installs OpenFOAM and prepares its headers)"
+    DEM_REQUIRE(false, std::string("demFoam was not built: ") + DEM_OPENFOAM_REASON +             \
+                           " (Alltest installs OpenFOAM and prepares its headers)")
 #define DEM_FOAM_EXE "demFoam-not-built"
 #endif
 

@@ -1,4 +1,5 @@
-// Small helpers shared by the tests: build a Simulation by hand, without a case file.
+// Small helpers shared by the tests: build a Simulation by hand, without a case file; and
+// DEM_REQUIRE, how a test reacts to a missing dependency.
 #pragma once
 
 #include "contact/HertzMindlin.hpp"
@@ -20,6 +21,30 @@
 #include <sys/wait.h>
 
 namespace demtest {
+
+/// Whether tests may skip when something they need is missing: only when asked for with
+/// DEM_ALLOW_MISSING=1 (./Alltest --allow-missing sets it). Otherwise, and so under CI, a
+/// missing dependency fails the test, so that a suite cannot pass with its tests gone.
+inline bool allowMissing() {
+    const char* v = std::getenv("DEM_ALLOW_MISSING");
+    return v != nullptr && std::string(v) == "1";
+}
+
+/// Requires `cond` (something the test needs: a tool, a built executable), else stops the test
+/// with `reason` (a std::string or C string): a failure, or a skip under DEM_ALLOW_MISSING=1.
+/// A plain statement in a test body or a fixture's SetUp (it returns from either).
+#define DEM_REQUIRE(cond, reason)                                                                  \
+    do {                                                                                           \
+        if (!(cond)) {                                                                             \
+            if (::demtest::allowMissing()) {                                                       \
+                GTEST_SKIP() << (reason) << " [skipped: DEM_ALLOW_MISSING=1]";                     \
+            } else {                                                                               \
+                GTEST_FAIL() << "missing dependency: " << (reason)                                 \
+                             << " [to skip instead: DEM_ALLOW_MISSING=1, ./Alltest "               \
+                                "--allow-missing]";                                                \
+            }                                                                                      \
+        }                                                                                          \
+    } while (false)
 
 /// A simulation with one particle material (0) and one wall material (1), no gravity.
 inline std::unique_ptr<dem::Simulation> makeSim(double density = 2500.0, double youngs = 0.0,

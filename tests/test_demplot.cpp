@@ -1,6 +1,7 @@
 // ctest-label: unit
 // tools/demPlot turns an OpenFOAM-style .dat file into a PNG, and fails clearly on a missing
-// file or column. Needs Debian's /usr/bin/python3 with python3-matplotlib; skipped without it.
+// file or column. Needs Debian's /usr/bin/python3 with python3-matplotlib: fails without it,
+// or skips under DEM_ALLOW_MISSING=1.
 #include "TestSupport.hpp"
 
 #include <gtest/gtest.h>
@@ -45,9 +46,8 @@ class DemPlot : public ::testing::Test {
   protected:
     void SetUp() override {
         ASSERT_TRUE(fs::exists(kDemPlot)) << kDemPlot;
-        if (sh("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") != 0)
-            GTEST_SKIP()
-                << "/usr/bin/python3 has no matplotlib (apt-get install python3-matplotlib)";
+        DEM_REQUIRE(sh("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") == 0,
+                    "/usr/bin/python3 has no matplotlib (apt-get install python3-matplotlib)");
     }
 };
 

@@ -1,8 +1,9 @@
 // ctest-label: validation
 // ParaView opens the snapshots: a shortened settlingBox run is checked with
 // tools/paraview/checkSnapshots.py under pvbatch (both XDMF readers, every time step, point
-// count, vertex cells, the velocity/radius/id arrays) and rendered to a PNG. Skipped when pvbatch
-// or xvfb-run is missing (Debian: paraview python3-paraview xvfb xauth).
+// count, vertex cells, the velocity/radius/id arrays) and rendered to a PNG. Without pvbatch,
+// xvfb-run or xauth (Debian: paraview python3-paraview xvfb xauth) the tests fail, or skip under
+// DEM_ALLOW_MISSING=1.
 #include "TestSupport.hpp"
 
 #include <gtest/gtest.h>
@@ -23,6 +24,10 @@ const auto& sh = demtest::shell;
 bool have(const char* tool) {
     return sh(std::string("command -v ") + tool + " >/dev/null 2>&1") == 0;
 }
+
+bool haveParaView() { return have("pvbatch") && have("xvfb-run") && have("xauth"); }
+const char* const kNeedsParaView =
+    "needs pvbatch, xvfb-run and xauth (apt-get install paraview python3-paraview xvfb xauth)";
 
 /// Replaces the number after the first `key` in `text` by `value`.
 bool replaceValue(std::string& text, const std::string& key, const std::string& value) {
@@ -60,9 +65,7 @@ int pvbatch(const std::string& script, const std::string& args, const fs::path& 
 } // namespace
 
 TEST(ParaView, OpensAndRendersSettlingBoxSnapshots) {
-    if (!have("pvbatch") || !have("xvfb-run") || !have("xauth"))
-        GTEST_SKIP() << "needs pvbatch, xvfb-run and xauth (apt-get install paraview "
-                        "python3-paraview xvfb xauth)";
+    DEM_REQUIRE(haveParaView(), kNeedsParaView);
 
     // the tutorial, shortened to 0.05 s with a snapshot every 0.01 s
     const fs::path dir = demtest::freshDir("paraview_settlingBox");
@@ -94,9 +97,7 @@ TEST(ParaView, OpensAndRendersSettlingBoxSnapshots) {
 }
 
 TEST(ParaView, OpensAndRendersMillLinerStresses) {
-    if (!have("pvbatch") || !have("xvfb-run") || !have("xauth"))
-        GTEST_SKIP() << "needs pvbatch, xvfb-run and xauth (apt-get install paraview "
-                        "python3-paraview xvfb xauth)";
+    DEM_REQUIRE(haveParaView(), kNeedsParaView);
     // the ball-mill tutorial, shortened to 0.3 s with a wallStresses record every 0.1 s
     const fs::path dir = demtest::freshDir("paraview_ballMill");
     const fs::path tut = fs::path(DEM_SOURCE_DIR) / "tutorials/dry/ballMill";
