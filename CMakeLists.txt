@@ -45,7 +45,8 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 # OpenFOAM v1912 for the coupled solver (tools/openfoam/README.md): Debian's libraries, headers
 # from Debian's source package, prepared by tools/openfoam/prepare-headers.sh (Alltest and
-# Allrun do it). Without them the dry code builds and the coupled tests say why they are skipped.
+# Allrun do it). Without them the dry code builds and the coupled tests fail saying why (they
+# skip under DEM_ALLOW_MISSING=1).
 option(DEM_WITH_OPENFOAM "Build the coupled solver demFoam when OpenFOAM is there" ON)
 set(DEM_OPENFOAM_FOUND OFF)
 set(DEM_OPENFOAM_REASON "disabled (-DDEM_WITH_OPENFOAM=OFF)")

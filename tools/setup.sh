@@ -12,14 +12,20 @@ DEM_TEST_PACKAGES=(hdf5-tools paraview python3-paraview xvfb xauth)
 # dpkg-dev unpacks OpenFOAM's source package for its headers (tools/openfoam/)
 DEM_OPENFOAM_PACKAGES=(openfoam libopenfoam openfoam-examples openmpi-bin dpkg-dev)
 
-# Prepares OpenFOAM's headers (cached; instant once done). Never fatal: without them the dry
-# code builds and the coupled tests are reported as skipped, with this reason.
+# Prepares OpenFOAM's headers (cached; instant once done). Without them demFoam is not built
+# and every coupled test would be lost, so a failure returns 1 with the reason on stderr; with
+# DEM_ALLOW_MISSING=1 (./Alltest --allow-missing) it says so and returns 0, and the coupled
+# tests then skip with the same reason. Callers that need no demFoam (Allrun) may go on.
 dem_prepare_openfoam() {
     local why
     if ! why=$(bash "$DEM_ROOT/tools/openfoam/prepare-headers.sh" 2>&1 >/dev/null); then
-        echo "OpenFOAM headers not prepared; demFoam will not be built: ${why##*FAILED: }"
+        echo "OpenFOAM headers not prepared; demFoam will not be built: ${why##*FAILED: }" >&2
         # a configured tree keeps its verdict; configure again once they can be prepared
-        return 0
+        if [ "${DEM_ALLOW_MISSING:-}" = 1 ]; then
+            echo "DEM_ALLOW_MISSING=1: going on; the coupled tests will be skipped" >&2
+            return 0
+        fi
+        return 1
     fi
 }
 
