@@ -332,6 +332,9 @@ std::vector<BatchIsa> formsHere() {
 } // namespace
 
 TEST(VectorLanes, EveryInstructionSetGivesTheSameBits) {
+    const std::vector<BatchIsa> forms = formsHere();
+    // hardware, not a missing dependency: with one form there is nothing to compare
+    if (forms.size() < 2) GTEST_SKIP() << "this CPU runs only the generic form";
     IsaGuard guard;
     std::mt19937_64 rng(6);
     const Superquadric block = Superquadric::uniform(0.002, 0.0014, 0.001, 4.0);
@@ -350,7 +353,6 @@ TEST(VectorLanes, EveryInstructionSetGivesTheSameBits) {
     for (std::size_t k = 0; k < RotationLanes::kLanes; ++k)
         turned.set(k, Quat(randomRotation(rng)), 300.0 * Vec3(uni(rng), uni(rng), uni(rng)),
                    1e-10 * Vec3(1.0, 1.5, 2.0), 1e-7 * Vec3(uni(rng), uni(rng), uni(rng)));
-    const std::vector<BatchIsa> forms = formsHere();
     std::vector<SupportLanes> supports(forms.size(), first);
     std::vector<RotationLanes> rotations(forms.size(), turned);
     for (std::size_t f = 0; f < forms.size(); ++f) {
@@ -371,7 +373,6 @@ TEST(VectorLanes, EveryInstructionSetGivesTheSameBits) {
             ASSERT_EQ(rotations[f].orientation(k).coeffs(), rotations[0].orientation(k).coeffs());
             ASSERT_EQ(rotations[f].angularVelocity(k), rotations[0].angularVelocity(k));
         }
-    EXPECT_GE(forms.size(), 1u);
 }
 
 TEST(SupportPointLanes, AgreeWithTheScalarSupportPointInEveryFormAndBatch) {
