@@ -1,7 +1,8 @@
 // ctest-label: unit
 // The heap measurement (angle of repose, packing) on heaps of known slope and packing, and
-// superquadric creation from the case file: volume-equivalent sizes, drawn exponents and aspect
-// ratios inside their ranges, random and fixed orientations.
+// superquadric creation from the case file: masses from the shapes' volumes (closed form from the
+// half axes and exponents), volume-equivalent sizes, drawn exponents and aspect ratios inside
+// their ranges, random and fixed orientations.
 #include "TestSupport.hpp"
 
 #include "creation/ParticleCreation.hpp"
@@ -84,6 +85,54 @@ TEST(HeapAngle, GrainsOfTheStoreUseTheirTrueExtent) {
 
 namespace {
 
+/// The volume of (|x/a|^n2 + |y/b|^n2)^(n1/n2) + |z/c|^n1 <= 1 from its half axes and exponents
+/// alone, not through the code's shape functions. Sliced across z: the slice at z is the
+/// superellipse |x/a|^n2 + |y/b|^n2 <= rho^n2, rho = (1 - |z/c|^n1)^(1/n1), of area
+/// 4 a b rho^2 G(1 + 1/n2)^2 / G(1 + 2/n2); and the integral of rho^2 over z in [-c, c] is
+/// 2 c G(1 + 1/n1) G(1 + 2/n1) / G(1 + 3/n1) (G: Gamma). One exponent m: 8abc G(1+1/m)^3/G(1+3/m).
+double slicedVolume(double a, double b, double c, double n1, double n2) {
+    const auto G = [](double x) { return std::tgamma(x); };
+    return 8.0 * a * b * c * G(1 + 1 / n2) * G(1 + 1 / n2) / G(1 + 2 / n2) * G(1 + 1 / n1) *
+           G(1 + 2 / n1) / G(1 + 3 / n1);
+}
+
+double slicedVolume(const Superquadric& s) {
+    return slicedVolume(s.halfAxes.x(), s.halfAxes.y(), s.halfAxes.z(), s.n1, s.n2);
+}
+
+/// Jaklic, Leonardis and Solina (2000), eq. 2.60: V = 2abc e1 e2 B(e1/2 + 1, e1) B(e2/2, e2/2),
+/// e1 = 2/n1, e2 = 2/n2, with B from Gamma.
+double jaklicVolume(double a, double b, double c, double n1, double n2) {
+    const auto B = [](double x, double y) {
+        return std::tgamma(x) * std::tgamma(y) / std::tgamma(x + y);
+    };
+    const double e1 = 2 / n1, e2 = 2 / n2;
+    return 2.0 * a * b * c * e1 * e2 * B(0.5 * e1 + 1, e1) * B(0.5 * e2, 0.5 * e2);
+}
+
+} // namespace
+
+TEST(ShapeCreation, ReferenceVolumeHasTheKnownLimits) {
+    const double a = 0.003, b = 0.002, c = 0.0015;
+    // exponent 2: the ellipsoid
+    EXPECT_NEAR(slicedVolume(a, b, c, 2, 2) / (4.0 / 3.0 * kPi * a * b * c), 1.0, 1e-14);
+    // large exponents: the box 2a x 2b x 2c; n1 large, n2 = 2: the elliptic cylinder of height
+    // 2c; n1 = 2, n2 large: square slices shrinking as an ellipse, 16/3 abc (all to O(1/n))
+    const double big = 1e5;
+    EXPECT_NEAR(slicedVolume(a, b, c, big, big) / (8 * a * b * c), 1.0, 1e-4);
+    EXPECT_NEAR(slicedVolume(a, b, c, big, 2) / (2 * kPi * a * b * c), 1.0, 1e-4);
+    EXPECT_NEAR(slicedVolume(a, b, c, 2, big) / (16.0 / 3.0 * a * b * c), 1.0, 1e-4);
+    EXPECT_LT(slicedVolume(a, b, c, 50, 50), 8 * a * b * c);
+    // the slicing and the beta-function form agree, with n1 the exponent along z
+    for (const double n1 : {2.0, 3.0, 4.5, 8.0, 20.0})
+        for (const double n2 : {2.0, 2.5, 6.0, 12.0})
+            EXPECT_NEAR(jaklicVolume(a, b, c, n1, n2) / slicedVolume(a, b, c, n1, n2), 1.0,
+                        1e-13)
+                << "n1 " << n1 << " n2 " << n2;
+}
+
+namespace {
+
 /// A case directory whose particles block has the given shape lines.
 std::filesystem::path shapeCase(const std::string& name, const std::string& shape) {
     const auto dir = demtest::freshDir(name);
@@ -118,7 +167,7 @@ TEST(ShapeCreation, DrawsShapesFromTheirDistributions) {
                         "aspectRatioC: 0.6}"));
     const ParticleStore& p = c->sim.particles;
     ASSERT_EQ(p.size(), 400u);
-    double mMin = 1e9, mMax = 0, bMin = 1e9, bMax = 0;
+    double mMin = 1e9, mMax = 0, bMin = 1e9, bMax = 0, dMin = 1e9, dMax = 0;
     Vec3 meanAxis = Vec3::Zero();
     for (std::size_t i = 0; i < p.size(); ++i) {
         ASSERT_FALSE(p.isSphere(i));
@@ -129,11 +178,15 @@ TEST(ShapeCreation, DrawsShapesFromTheirDistributions) {
         const double b = s.halfAxes.y() / s.halfAxes.x();
         bMin = std::min(bMin, b), bMax = std::max(bMax, b);
         EXPECT_NEAR(s.halfAxes.z() / s.halfAxes.x(), 0.6, 1e-12);
-        // the drawn diameter is the volume-equivalent one
-        const double d = e.properties.equivalentDiameter;
-        EXPECT_GE(d, 0.004 - 1e-12);
-        EXPECT_LE(d, 0.006 + 1e-12);
-        EXPECT_NEAR(p.mass[i], 2700.0 * kPi / 6 * d * d * d, 1e-9 * p.mass[i]);
+        // the mass is the density times the shape's volume, and the drawn diameter is that
+        // volume's equivalent sphere's (volume from the half axes and exponent, not the code's)
+        const double V = slicedVolume(s);
+        EXPECT_NEAR(p.mass[i], 2700.0 * V, 1e-12 * p.mass[i]);
+        const double d = std::cbrt(6.0 * V / kPi);
+        EXPECT_GE(d, 0.004 * (1 - 1e-12));
+        EXPECT_LE(d, 0.006 * (1 + 1e-12));
+        EXPECT_NEAR(e.properties.equivalentDiameter, d, 1e-12 * d);
+        dMin = std::min(dMin, d), dMax = std::max(dMax, d);
         meanAxis += p.q[i] * Vec3::UnitX();
         // inside the region by its bounding sphere
         EXPECT_GE(p.x[i].minCoeff(), p.radius[i] - 1e-12);
@@ -142,6 +195,7 @@ TEST(ShapeCreation, DrawsShapesFromTheirDistributions) {
     EXPECT_GE(mMin, 3.0);
     EXPECT_LE(mMax, 8.0);
     EXPECT_GT(mMax - mMin, 4.0); // really drawn, not fixed
+    EXPECT_GT(dMax - dMin, 0.0015); // sizes too, over most of [4, 6] mm
     EXPECT_GE(bMin, 0.5 - 1e-12);
     EXPECT_LE(bMax, 0.9 + 1e-12);
     // uniformly random orientations: the body x axes average to ~0 (sd of the mean 1/sqrt(3N))
@@ -160,6 +214,14 @@ TEST(ShapeCreation, FixedOrientationAndTwoExponents) {
         EXPECT_EQ(s.n1, 8.0);
         EXPECT_EQ(s.n2, 2.0);
         EXPECT_LT(p.q[i].angularDistance(q), 1e-12);
+        // b/a = 1, c/a = 1.5; the two-exponent volume, as sliced
+        EXPECT_NEAR(s.halfAxes.y() / s.halfAxes.x(), 1.0, 1e-12);
+        EXPECT_NEAR(s.halfAxes.z() / s.halfAxes.x(), 1.5, 1e-12);
+        const double V = slicedVolume(s);
+        EXPECT_NEAR(p.mass[i], 2700.0 * V, 1e-12 * p.mass[i]);
+        const double d = std::cbrt(6.0 * V / kPi);
+        EXPECT_GE(d, 0.004 * (1 - 1e-12));
+        EXPECT_LE(d, 0.006 * (1 + 1e-12));
     }
 }
 
