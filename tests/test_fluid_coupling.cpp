@@ -57,7 +57,7 @@ TEST(FluidCoupling, SamplePointsFillTheTrueShapeAndTurnWithIt) {
             mean += w / double(n);
         EXPECT_LT((mean - x).norm(), 1e-12) << perAxis;
     }
-    // a sphere too, and a body too thin for the lattice gets its centre
+    // a sphere too; and with one point across, a body however thin gets just its centre
     ParticleStore ps;
     ps.addSphere(0, 0, 0.001, 2500.0, Vec3(1, 2, 3));
     std::vector<Vec3> pts;
@@ -67,7 +67,8 @@ TEST(FluidCoupling, SamplePointsFillTheTrueShapeAndTurnWithIt) {
     ParticleStore pt;
     pt.addSuperquadric(0, 0, thin, 2500.0, Vec3(0, 0, 0), Quat::Identity());
     std::vector<Vec3> one;
-    EXPECT_GE(volumeSamplePoints(pt, 0, 1, one), 1u);
+    ASSERT_EQ(volumeSamplePoints(pt, 0, 1, one), 1u);
+    EXPECT_EQ(one[0], Vec3::Zero());
 }
 
 TEST(FluidCoupling, OneLatticePerShapeGivesEveryParticlesPoints) {

@@ -60,6 +60,7 @@ TEST(Inlet, DeliversItsMassRateWithoutOverlaps) {
     const Inlet& inlet = static_cast<const Inlet&>(*s->exchanges[0]);
     ParticleId seen = 0;
     std::size_t created = 0;
+    const double largest = 2500.0 * kPi / 6 * 1.25e-7;
     while (s->time() < 0.5) {
         s->step();
         const ParticleStore& p = s->particles;
@@ -74,11 +75,12 @@ TEST(Inlet, DeliversItsMassRateWithoutOverlaps) {
             }
         }
         seen = p.nextId();
+        // by mass: within one particle (the largest, 5 mm) of what is due, at every step
+        ASSERT_NEAR(inlet.deliveredMass(), inlet.due(s->time()), largest) << "t " << s->time();
     }
     EXPECT_GT(created, 500u);
-    // by mass: within one particle at any time, so 1 % over the run
+    // so 1 % over the run
     EXPECT_NEAR(inlet.deliveredMass(), 0.2 * s->time(), 0.01 * 0.2 * s->time());
-    EXPECT_NEAR(inlet.deliveredMass(), inlet.due(s->time()), 2500.0 * kPi / 6 * 1.25e-7);
     EXPECT_EQ(static_cast<double>(s->particles.size()), inlet.deliveredCount());
 }
 

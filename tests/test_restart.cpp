@@ -118,10 +118,18 @@ TEST(Restart, SplitRunIsBitIdenticalToContinuousRun) {
     }
     // the restarted run reports its time series under postProcessing/energy/<restartTime>/
     EXPECT_TRUE(fs::exists(b / "postProcessing/energy/0.04/energy.dat"));
-    // and it really touched: particles were in contact with each other and the drum
-    std::ifstream log(a / "log.run");
-    std::string all((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
-    EXPECT_NE(all.find("contacts"), std::string::npos);
+    // and it really touched: the log's contact counts (every 0.02 s; measured up to 85) were
+    // not all zero: the bit-identical restart had contact history to carry
+    std::istringstream log(demtest::readText(a / "log.run"));
+    std::size_t mostContacts = 0, lines = 0;
+    for (std::string word; log >> word;)
+        if (word == "contacts") {
+            std::size_t n = 0;
+            log >> n;
+            mostContacts = std::max(mostContacts, n), ++lines;
+        }
+    EXPECT_GE(lines, 3u) << "log lines with contact counts";
+    EXPECT_GT(mostContacts, 20u);
 }
 
 TEST(Restart, SuperquadricsContinueBitForBit) {

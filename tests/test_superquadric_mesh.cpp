@@ -567,7 +567,8 @@ std::string caseText(const std::string& particles, const std::string& walls, dou
 
 struct RunResult {
     double maxOverlap = 0.0;  ///< largest overlap over a diameter seen
-    double energyRise = 0.0;  ///< largest rise of the mechanical energy above its start, J
+    double energyRise = 0.0;  ///< largest rise of the mechanical energy above its start and
+                              ///< what inlets brought in, J (static walls do no work)
     double energyScale = 0.0; ///< sum of m g over the particles times the box height, J
     std::size_t wallContacts = 0, particles = 0;
 };
@@ -580,7 +581,8 @@ RunResult runFor(Case& c, double height) {
     while (s.time() < c.control.endTime) {
         s.step();
         r.maxOverlap = std::max(r.maxOverlap, s.contactStats().maxOverlap);
-        r.energyRise = std::max(r.energyRise, s.energy().total() - e0);
+        r.energyRise =
+            std::max(r.energyRise, s.energy().total() - e0 - s.tally().inserted + s.tally().removed);
         r.wallContacts = std::max(r.wallContacts, s.contactStats().wallContacts);
     }
     for (std::size_t i = 0; i < s.particles.size(); ++i)
@@ -632,6 +634,8 @@ TEST(SuperquadricMesh, CasesWithSuperquadricsAndMeshWallsRun) {
     EXPECT_GT(m.particles, 10u);
     EXPECT_GT(m.wallContacts, 5u);
     EXPECT_LT(m.maxOverlap, 0.03);
+    EXPECT_GT(m.energyScale, 0.0);
+    EXPECT_LT(m.energyRise, 1e-3 * m.energyScale);
     std::cout << "mill with inlet: " << m.particles << " grains, max overlap " << m.maxOverlap
-              << " of a diameter\n";
+              << " of a diameter, energy rise " << m.energyRise / m.energyScale << " of m g D\n";
 }
