@@ -22,7 +22,7 @@ namespace demtest {
 #define DEM_REQUIRE_DEMFOAM() (void)0
 #else
 #define DEM_REQUIRE_DEMFOAM()                                                                      \
-    DEM_REQUIRE(false, std::string("demFoam was not built: ") + DEM_OPENFOAM_REASON +             \
+    DEM_REQUIRE(false, std::string("demFoam was not built: ") + DEM_OPENFOAM_REASON +              \
                            " (Alltest installs OpenFOAM and prepares its headers)")
 #define DEM_FOAM_EXE "demFoam-not-built"
 #endif

@@ -76,9 +76,9 @@ CollisionErrors collisionErrors(double stepsPerCollision) {
         for (int phase = 0; phase < 8; ++phase) {
             auto s = demtest::makeSim(2500.0);
             demtest::setLinearLaw(*s, 1e4, 1.0, 0.0);
-            s->walls.push_back(std::make_unique<BoxWall>("box", 1, Vec3::Constant(-0.05),
-                                                         Vec3::Constant(0.05)));
-            const double b = 2.0 * r * std::sin(0.05 + 0.07 * a); // impact parameter
+            s->walls.push_back(
+                std::make_unique<BoxWall>("box", 1, Vec3::Constant(-0.05), Vec3::Constant(0.05)));
+            const double b = 2.0 * r * std::sin(0.05 + 0.07 * a);          // impact parameter
             const double x0 = 0.5 * std::sqrt(4.0 * r * r - b * b) + 1e-4; // 0.2 mm apart
             s->particles.addSphere(0, 0, r, 2500.0, Vec3(-x0, 0, 0));
             s->particles.addSphere(1, 0, r, 2500.0, Vec3(x0, b, 0));
@@ -210,4 +210,3 @@ TEST(EnergyConservation, ElasticFrictionlessSuperquadricGasKeepsEnergy) {
     EXPECT_LT(d100, 1e-4) << "drift at t_c/100";
     EXPECT_LT(d50, 5e-4) << "drift at t_c/50";
 }
-

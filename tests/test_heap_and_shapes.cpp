@@ -126,8 +126,7 @@ TEST(ShapeCreation, ReferenceVolumeHasTheKnownLimits) {
     // the slicing and the beta-function form agree, with n1 the exponent along z
     for (const double n1 : {2.0, 3.0, 4.5, 8.0, 20.0})
         for (const double n2 : {2.0, 2.5, 6.0, 12.0})
-            EXPECT_NEAR(jaklicVolume(a, b, c, n1, n2) / slicedVolume(a, b, c, n1, n2), 1.0,
-                        1e-13)
+            EXPECT_NEAR(jaklicVolume(a, b, c, n1, n2) / slicedVolume(a, b, c, n1, n2), 1.0, 1e-13)
                 << "n1 " << n1 << " n2 " << n2;
 }
 
@@ -194,7 +193,7 @@ TEST(ShapeCreation, DrawsShapesFromTheirDistributions) {
     }
     EXPECT_GE(mMin, 3.0);
     EXPECT_LE(mMax, 8.0);
-    EXPECT_GT(mMax - mMin, 4.0); // really drawn, not fixed
+    EXPECT_GT(mMax - mMin, 4.0);    // really drawn, not fixed
     EXPECT_GT(dMax - dMin, 0.0015); // sizes too, over most of [4, 6] mm
     EXPECT_GE(bMin, 0.5 - 1e-12);
     EXPECT_LE(bMax, 0.9 + 1e-12);

@@ -25,7 +25,9 @@ bool have(const char* tool) {
     return sh(std::string("command -v ") + tool + " >/dev/null 2>&1") == 0;
 }
 
-bool haveParaView() { return have("pvbatch") && have("xvfb-run") && have("xauth"); }
+bool haveParaView() {
+    return have("pvbatch") && have("xvfb-run") && have("xauth");
+}
 const char* const kNeedsParaView =
     "needs pvbatch, xvfb-run and xauth (apt-get install paraview python3-paraview xvfb xauth)";
 

@@ -581,8 +581,8 @@ RunResult runFor(Case& c, double height) {
     while (s.time() < c.control.endTime) {
         s.step();
         r.maxOverlap = std::max(r.maxOverlap, s.contactStats().maxOverlap);
-        r.energyRise =
-            std::max(r.energyRise, s.energy().total() - e0 - s.tally().inserted + s.tally().removed);
+        r.energyRise = std::max(r.energyRise,
+                                s.energy().total() - e0 - s.tally().inserted + s.tally().removed);
         r.wallContacts = std::max(r.wallContacts, s.contactStats().wallContacts);
     }
     for (std::size_t i = 0; i < s.particles.size(); ++i)
