@@ -55,7 +55,7 @@ void readInletsAndOutlets(const Dict& root, Simulation& sim) {
             OutletSpec s;
             d.requireOneOf({"region", "plane"}, "give exactly one of 'region' or 'plane'");
             if (d.has("region")) {
-                s.region = Region::read(d.sub("region"));
+                s.region = std::make_shared<const Region>(Region::read(d.sub("region")));
             } else {
                 const Dict pl = d.sub("plane");
                 s.planePoint = pl.getVec3("point");

@@ -9,12 +9,12 @@
 #include "sim/ParticleExchange.hpp"
 
 #include <fstream>
-#include <optional>
+#include <memory>
 
 namespace dem {
 
 struct OutletSpec {
-    std::optional<Region> region;                                ///< remove inside it, or
+    std::shared_ptr<const Region> region; ///< remove inside it (none: beyond the plane), or
     Vec3 planePoint = Vec3::Zero(), planeNormal = Vec3::UnitZ(); ///< beyond this plane
 };
 

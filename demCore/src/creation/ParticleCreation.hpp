@@ -1,7 +1,10 @@
-// Particle creation at the start of a run: fill a region with a size distribution, or read
-// positions from a file. Insertion never creates overlaps.
+// Particle creation at the start of a run: fill a region (Region.hpp) with a size distribution
+// (SizeDistribution.hpp) and shapes, or read positions from a file. Insertion never creates
+// overlaps.
 #pragma once
 
+#include "creation/Region.hpp"
+#include "creation/SizeDistribution.hpp"
 #include "particles/ParticleStore.hpp"
 
 #include <memory>
@@ -12,25 +15,6 @@
 namespace dem {
 
 class Dict;
-
-/// A distribution of diameters, sampled by number.
-class SizeDistribution {
-  public:
-    /// Reads {distribution: fixed|uniform|normal|logNormal|rosinRammler|table, ...}. Diameters
-    /// are held to the neighbour search's tested size ratio (20); other drawn numbers (shape
-    /// exponents, aspect ratios) pass sizes = false.
-    static SizeDistribution read(const Dict& d, bool sizes = true);
-    static SizeDistribution fixed(double diameter);
-    double sample(std::mt19937_64& rng) const;
-    double minDiameter() const { return min_; }
-    double maxDiameter() const { return max_; }
-
-  private:
-    enum class Kind { Fixed, Uniform, Normal, LogNormal, RosinRammler, Table } kind_ = Kind::Fixed;
-    double a_ = 0, b_ = 0;                   ///< parameters of the kind
-    double min_ = 0, max_ = 0;               ///< truncation
-    std::vector<double> sizes_, cumulative_; ///< table: sizes and cumulative number fraction
-};
 
 /// The shapes of created particles: spheres, or superquadrics whose exponents and aspect ratios
 /// are each fixed or drawn per particle (any SizeDistribution kind). A superquadric is scaled
@@ -53,25 +37,6 @@ class ShapeDistribution {
     SizeDistribution b_ = SizeDistribution::fixed(1.0), c_ = SizeDistribution::fixed(1.0);
     bool randomOrientation_ = true;
     Quat fixed_ = Quat::Identity();
-};
-
-/// A region particles are created in.
-class Region {
-  public:
-    static Region read(const Dict& d);
-    static Region box(const Vec3& lo, const Vec3& hi);
-    /// a point where a sphere of radius r fits entirely inside
-    Vec3 randomPoint(double r, std::mt19937_64& rng) const;
-    double volume() const;
-    bool fits(const Vec3& x, double r) const;
-    Vec3 lo() const { return lo_; }
-    Vec3 hi() const { return hi_; }
-
-  private:
-    enum class Kind { Box, Cylinder } kind_ = Kind::Box;
-    Vec3 lo_, hi_;     ///< box (and bounding box of a cylinder)
-    Vec3 base_, axis_; ///< cylinder
-    double radius_ = 0, length_ = 0;
 };
 
 struct FillRequest {

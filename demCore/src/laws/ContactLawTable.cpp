@@ -1,17 +1,16 @@
-// The one place that lists the contact laws: add a line here for a new law.
+// The one place that lists the contact laws: add a row here for a new law.
 #include "laws/ContactLawTable.hpp"
-#include "laws/HertzMindlin.hpp"
-#include "laws/LinearSpringDashpot.hpp"
 #include "io/Dict.hpp"
 
 namespace dem {
 
+std::unique_ptr<ContactLaw> makeLinearSpringDashpot(const ContactLawInput& in);
+std::unique_ptr<ContactLaw> makeHertzMindlin(const ContactLawInput& in);
+
 const std::vector<std::pair<std::string, ContactLawFactory>>& contactLawTable() {
     static const std::vector<std::pair<std::string, ContactLawFactory>> table = {
-        {"linearSpringDashpot",
-         [](const ContactLawInput& in) { return std::make_unique<LinearSpringDashpot>(in); }},
-        {"hertzMindlin",
-         [](const ContactLawInput& in) { return std::make_unique<HertzMindlin>(in); }},
+        {"linearSpringDashpot", &makeLinearSpringDashpot},
+        {"hertzMindlin", &makeHertzMindlin},
     };
     return table;
 }

@@ -106,4 +106,8 @@ std::vector<std::pair<std::string, double>> HertzMindlin::coefficients() const {
             {"rollingFriction", p_.common.rollingFriction}};
 }
 
+std::unique_ptr<ContactLaw> makeHertzMindlin(const ContactLawInput& in) {
+    return std::make_unique<HertzMindlin>(in);
+}
+
 } // namespace dem

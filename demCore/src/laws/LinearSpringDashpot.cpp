@@ -119,4 +119,8 @@ std::vector<std::pair<std::string, double>> LinearSpringDashpot::coefficients() 
             {"rollingFriction", p_.common.rollingFriction}};
 }
 
+std::unique_ptr<ContactLaw> makeLinearSpringDashpot(const ContactLawInput& in) {
+    return std::make_unique<LinearSpringDashpot>(in);
+}
+
 } // namespace dem
