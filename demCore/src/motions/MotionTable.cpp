@@ -10,6 +10,7 @@ Motion readRotationMotion(const MotionInput& in);
 Motion readVibrationMotion(const MotionInput& in);
 Motion readTranslationMotion(const MotionInput& in);
 Motion readTableMotion(const MotionInput& in);
+Motion readRockingMotion(const MotionInput& in);
 
 const std::vector<MotionType>& motionTable() {
     static const std::vector<MotionType> table = {
@@ -18,6 +19,7 @@ const std::vector<MotionType>& motionTable() {
         {"vibration", &readVibrationMotion, false},
         {"translation", &readTranslationMotion, false},
         {"table", &readTableMotion, false},
+        {"rocking", &readRockingMotion, false},
     };
     return table;
 }
