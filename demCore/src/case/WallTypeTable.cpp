@@ -22,6 +22,7 @@ void readHopperWall(const WallInput& in);
 void readScreenDeckWall(const WallInput& in);
 void readChuteWall(const WallInput& in);
 void readTerrainWall(const WallInput& in);
+void readPlateWall(const WallInput& in);
 
 const std::vector<WallType>& wallTypeTable() {
     static const std::vector<WallType> table = {
@@ -30,6 +31,7 @@ const std::vector<WallType>& wallTypeTable() {
         {"mill", &readMillWall},             {"hopper", &readHopperWall},
         {"screenDeck", &readScreenDeckWall}, {"chute", &readChuteWall},
         {"terrain", &readTerrainWall},
+        {"plate", &readPlateWall},
     };
     return table;
 }
