@@ -11,6 +11,7 @@ std::unique_ptr<FunctionObject> makeWallForcesFunction(const std::string& name, 
 std::unique_ptr<FunctionObject> makeTrackParticlesFunction(const std::string& name,
                                                            const Dict& d);
 std::unique_ptr<FunctionObject> makeWallStressesFunction(const std::string& name, const Dict& d);
+std::unique_ptr<FunctionObject> makeRegionMassFunction(const std::string& name, const Dict& d);
 
 const std::vector<FunctionObjectType>& functionObjectTable() {
     static const std::vector<FunctionObjectType> table = {
@@ -19,6 +20,7 @@ const std::vector<FunctionObjectType>& functionObjectTable() {
         {"wallForces", &makeWallForcesFunction},
         {"trackParticles", &makeTrackParticlesFunction},
         {"wallStresses", &makeWallStressesFunction},
+        {"regionMass", &makeRegionMassFunction},
     };
     return table;
 }
