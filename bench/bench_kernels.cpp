@@ -1,5 +1,6 @@
 // Micro-benchmarks of the hot kernels: one sphere contact evaluation, a full time step of a dense
-// bed (neighbour upkeep + contacts + integration), and integration alone.
+// bed (neighbour upkeep + contacts + integration) with and without energy books and contact
+// observers, and integration alone.
 // Run: build/bench/bench_kernels
 #include "laws/LinearSpringDashpot.hpp"
 #include "sim/Simulation.hpp"
@@ -100,6 +101,32 @@ void BM_IntegrationOnly(benchmark::State& state) {
         s->step();
     state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(s->particles.size()));
 }
+/// Watches every contact and does nothing with it: what observing alone costs.
+struct IdleObserver final : ContactObserver {
+    std::size_t seen = 0;
+    void contacts(const Simulation&, const std::vector<ContactEvent>& e) override {
+        seen += e.size();
+    }
+};
+
+void BM_DenseBedStepObserved(benchmark::State& state) {
+    // the dense bed without energy books, with 0 or 1 idle observers of every contact: with none
+    // the step is the one BM_DenseBedStep/40/0 times (no records, no events)
+    auto s = denseBed(static_cast<std::size_t>(state.range(0)), 0.001, true);
+    s->trackEnergy = false;
+    IdleObserver idle;
+    if (state.range(1) != 0) s->addObserver(&idle);
+    s->initialise();
+    for (int k = 0; k < 20; ++k)
+        s->step();
+    for (auto _ : state)
+        s->step();
+    benchmark::DoNotOptimize(idle.seen);
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(s->particles.size()));
+}
+// args: lattice side, observers
+BENCHMARK(BM_DenseBedStepObserved)->Args({40, 0})->Args({40, 1})->Unit(benchmark::kMillisecond);
+
 BENCHMARK(BM_IntegrationOnly)->Arg(32)->Unit(benchmark::kMillisecond);
 
 } // namespace

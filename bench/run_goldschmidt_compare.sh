@@ -16,6 +16,11 @@
 # mesh: run with both settings, it took the same time, docs/PERFORMANCE.md).
 #
 #   bench/run_goldschmidt_compare.sh [SIM=0.005]      (DEMFOAM=build/coupling/demFoam)
+#
+# A/B mode, two builds of demFoam on the same bed: DEMFOAM_B=<other demFoam> runs the demFoam
+# part REPEAT times (default 3) for each, alternating DEMFOAM, DEMFOAM_B, ..., prints the
+# fastest of each and whether their coupling.dat are the same to the bit. With STEPS given,
+# SKIP_DPM=1 leaves DPMFoam out.
 set -eo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 sim=${1:-0.005}
@@ -31,11 +36,17 @@ cp -r "$src" "$work/dpm"
 cd "$work/dpm"
 gunzip -f constant/kinematicCloudPositions.gz
 sed -i "s/^endTime .*/endTime         $sim;/; s/^writeInterval .*/writeInterval   $sim;/" system/controlDict
-blockMesh > log.blockMesh 2>&1
-t0=$(date +%s.%N)
-DPMFoam > log.DPMFoam 2>&1
-t1=$(date +%s.%N)
-dpm=$(echo "($t1 - $t0) / $sim" | bc -l)
+if [ "${SKIP_DPM:-0}" = 1 ]; then
+    [ -n "${STEPS:-}" ] || { echo "SKIP_DPM=1 needs STEPS (DEM steps per fluid step)"; exit 1; }
+    : > log.DPMFoam
+    dpm=0
+else
+    blockMesh > log.blockMesh 2>&1
+    t0=$(date +%s.%N)
+    DPMFoam > log.DPMFoam 2>&1
+    t1=$(date +%s.%N)
+    dpm=$(echo "($t1 - $t0) / $sim" | bc -l)
+fi
 
 # demFoam, the same bed and steps
 cp -r "$root/tutorials/coupled/fluidisedBed" "$work/dem"
@@ -64,6 +75,24 @@ sed -i "s/particles: {interval: [0-9.e-]*}/particles: {interval: 1}/" dem.yaml
 # DPMFoam's parcels carry no orientation; neither do the spheres here
 printf '\nintegration: {sphereOrientation: false}\n' >> dem.yaml
 blockMesh > log.blockMesh 2>&1
+if [ -n "${DEMFOAM_B:-}" ]; then
+    for ((r = 1; r <= ${REPEAT:-3}; ++r)); do
+        for exe in "$demfoam" "$DEMFOAM_B"; do
+            tag=$([ "$exe" = "$demfoam" ] && echo A || echo B)
+            rm -rf "$work/dem.$tag.$r" && cp -r "$work/dem" "$work/dem.$tag.$r" && cd "$work/dem.$tag.$r"
+            t0=$(date +%s.%N)
+            "$exe" > log.demFoam 2>&1
+            t1=$(date +%s.%N)
+            echo "$tag $r $(echo "($t1 - $t0) / $sim" | bc -l)" | tee -a "$work/ab.txt"
+        done
+    done
+    same=$(cmp -s "$work"/dem.A.1/postProcessing/coupling/0/coupling.dat \
+               "$work"/dem.B.1/postProcessing/coupling/0/coupling.dat && echo yes || echo no)
+    awk -v same="$same" '{if (!($1 in b) || $3 < b[$1]) b[$1] = $3}
+        END {printf "  A %s: %.0f s/s, B %s: %.0f s/s, B/A %.4f (fastest of each); coupling.dat identical: %s\n",
+             A, b["A"], B, b["B"], b["B"] / b["A"], same}' A="$demfoam" B="$DEMFOAM_B" "$work/ab.txt"
+    exit 0
+fi
 t0=$(date +%s.%N)
 "$demfoam" > log.demFoam 2>&1
 t1=$(date +%s.%N)

@@ -30,3 +30,7 @@ foreach(src ${DEM_TEST_SOURCES})
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60
                        SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endforeach()
+
+# the folders keep their layers (docs/ARCHITECTURE.md): no include runs up a layer, no loops
+add_test(NAME layering COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/checkLayers.py)
+set_tests_properties(layering PROPERTIES LABELS unit)

@@ -4,6 +4,7 @@
 #include "case/CaseReaders.hpp"
 #include "io/Dict.hpp"
 #include "io/DictKeys.hpp"
+#include "io/TableChoice.hpp"
 #include "mesh/TriangleMesh.hpp"
 #include "motions/MotionTable.hpp"
 #include "walls/MeshWall.hpp"
@@ -59,17 +60,13 @@ void WallInput::addMesh(std::vector<Triangle> tris, const Motion& motion, bool o
 void readWalls(const Dict& root, Simulation& sim, double meanRadius,
                const std::filesystem::path& caseDir) {
     if (!root.has("walls")) return;
-    std::vector<std::string> types;
-    for (const WallType& t : wallTypeTable())
-        types.push_back(t.name);
     std::set<std::string> names;
     for (const Dict& w : root.list("walls")) {
         const std::string name = w.getString("name");
         if (!names.insert(name).second) w.fail("name", "a name not used by another wall");
-        const std::string type = w.getChoice("type", types);
+        const WallType& type = chooseRow(w, "type", wallTypeTable());
         const int mat = materialRef(w, "material", sim);
-        for (const WallType& t : wallTypeTable())
-            if (type == t.name) t.read(WallInput{w, sim, name, mat, meanRadius, caseDir});
+        type.read(WallInput{w, sim, name, mat, meanRadius, caseDir});
         w.rejectUnknown();
     }
 }

@@ -1,7 +1,7 @@
 // The one place that lists the region kinds: add a row here for a new one.
 #include "creation/Region.hpp"
 
-#include "io/Dict.hpp"
+#include "io/TableChoice.hpp"
 
 #include <string>
 
@@ -19,17 +19,9 @@ const std::vector<RegionType>& regionTable() {
 }
 
 Region Region::read(const Dict& d) {
-    std::vector<std::string> names;
-    for (const RegionType& t : regionTable())
-        names.push_back(t.name);
-    const std::string kind = d.getChoice("type", names);
-    for (const RegionType& t : regionTable())
-        if (kind == t.name) {
-            Region r = t.read(d);
-            d.rejectUnknown();
-            return r;
-        }
-    return box(Vec3::Zero(), Vec3::Ones()); // unreachable: getChoice refused unknown names
+    Region r = chooseRow(d, "type", regionTable()).read(d);
+    d.rejectUnknown();
+    return r;
 }
 
 Vec3 Region::randomPoint(double r, std::mt19937_64& rng) const {

@@ -1,7 +1,7 @@
 // The one place that lists the size distributions: add a row here for a new one.
 #include "creation/SizeDistribution.hpp"
 
-#include "io/Dict.hpp"
+#include "io/TableChoice.hpp"
 
 #include <string>
 
@@ -24,13 +24,7 @@ const std::vector<SizeDistributionType>& sizeDistributionTable() {
 }
 
 SizeDistribution SizeDistribution::read(const Dict& d, bool sizes) {
-    std::vector<std::string> names;
-    for (const SizeDistributionType& t : sizeDistributionTable())
-        names.push_back(t.name);
-    const std::string kind = d.getChoice("distribution", names);
-    SizeDistribution s = fixed(1.0);
-    for (const SizeDistributionType& t : sizeDistributionTable())
-        if (kind == t.name) s = t.read(d);
+    const SizeDistribution s = chooseRow(d, "distribution", sizeDistributionTable()).read(d);
     if (s.min_ > s.max_) d.fail("max", "max >= min");
     if (sizes && s.max_ > 20.0 * s.min_)
         d.failHere("size ratio max/min above 20 is outside the tested range of the neighbour "

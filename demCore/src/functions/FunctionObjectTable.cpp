@@ -1,7 +1,7 @@
 // The one place that lists the function objects: add a row here for a new one.
 #include "functions/FunctionObjectTable.hpp"
 
-#include "io/Dict.hpp"
+#include "io/TableChoice.hpp"
 
 namespace dem {
 
@@ -26,13 +26,7 @@ const std::vector<FunctionObjectType>& functionObjectTable() {
 }
 
 std::unique_ptr<FunctionObject> makeFunctionObject(const std::string& name, const Dict& d) {
-    std::vector<std::string> names;
-    for (const FunctionObjectType& t : functionObjectTable())
-        names.push_back(t.name);
-    const std::string type = d.getChoice("type", names);
-    for (const FunctionObjectType& t : functionObjectTable())
-        if (type == t.name) return t.make(name, d);
-    return nullptr; // unreachable: getChoice refused unknown names
+    return chooseRow(d, "type", functionObjectTable()).make(name, d);
 }
 
 } // namespace dem

@@ -1,7 +1,7 @@
 // The one place that lists the wall motions: add a row here for a new one.
 #include "motions/MotionTable.hpp"
 
-#include "io/Dict.hpp"
+#include "io/TableChoice.hpp"
 
 namespace dem {
 
@@ -27,19 +27,13 @@ const std::vector<MotionType>& motionTable() {
 Motion readWallMotion(const MotionInput& in) {
     if (!in.dict.has("motion")) return Motion{};
     const Dict d = in.dict.sub("motion");
-    std::vector<std::string> names;
-    for (const MotionType& t : motionTable())
-        if (!in.ownAxisOnly || t.aboutOwnAxis) names.push_back(t.name);
-    const std::string type = d.getChoice("type", names);
-    for (const MotionType& t : motionTable())
-        if (type == t.name) {
-            const Motion m = t.read(MotionInput{d, in.origin, in.axis, in.drumRadius,
-                                                in.meanRadius, in.gravity, in.ownAxisOnly,
-                                                in.caseDir});
-            d.rejectUnknown();
-            return m;
-        }
-    return Motion{}; // unreachable: getChoice refused unknown names
+    const MotionType& t = chooseRow(d, "type", motionTable(), [&](const MotionType& row) {
+        return !in.ownAxisOnly || row.aboutOwnAxis;
+    });
+    const Motion m = t.read(MotionInput{d, in.origin, in.axis, in.drumRadius, in.meanRadius,
+                                        in.gravity, in.ownAxisOnly, in.caseDir});
+    d.rejectUnknown();
+    return m;
 }
 
 } // namespace dem
