@@ -1,7 +1,7 @@
 #include "ParticleCoupling.H"
 
 #include "fluid/FluidCoupling.hpp"
-#include "sim/Simulation.hpp"
+#include "particles/ParticleStore.hpp"
 
 #include "fvm.H"
 #include "zeroGradientFvPatchFields.H"
@@ -24,9 +24,9 @@ dem::Vec3 toDem(const vector& v) {
 }
 } // namespace
 
-ParticleCoupling::ParticleCoupling(const fvMesh& mesh, const dictionary& dict, dem::Simulation& sim,
-                                   scalar rho, const vector& g)
-    : mesh_(mesh), sim_(sim), rho_(rho), g_(g), solid_(mesh.nCells(), 0.0),
+ParticleCoupling::ParticleCoupling(const fvMesh& mesh, const dictionary& dict,
+                                   dem::ParticleStore& particles, scalar rho, const vector& g)
+    : mesh_(mesh), particles_(particles), rho_(rho), g_(g), solid_(mesh.nCells(), 0.0),
       KslV_(mesh.nCells(), 0.0), KvV_(mesh.nCells(), Zero) {
     const word dragName = dict.get<word>("drag");
     try {
@@ -70,7 +70,7 @@ ParticleCoupling::ParticleCoupling(const fvMesh& mesh, const dictionary& dict, d
 }
 
 void ParticleCoupling::map(const volVectorField& U, const volScalarField& nu) {
-    const dem::ParticleStore& p = sim_.particles;
+    const dem::ParticleStore& p = particles_;
     const std::size_t n = p.nOwned();
     start_.assign(n + 1, 0);
     K_.assign(n, 0.0);
@@ -569,7 +569,7 @@ void ParticleCoupling::setFields(volScalarField& voidfraction, volScalarField& K
 
 void ParticleCoupling::giveLoads(const volVectorField& U, const volScalarField& p,
                                  const volScalarField& nuEff) {
-    dem::ParticleStore& ps = sim_.particles;
+    dem::ParticleStore& ps = particles_;
     const std::size_t n = ps.nOwned();
     if (n != K_.size())
         FatalErrorInFunction << "the DEM has " << label(n) << " particles, the last map "

@@ -25,18 +25,15 @@
 #include <memory>
 #include <vector>
 
-namespace dem {
-class Simulation;
-struct ParticleStore;
-} // namespace dem
-
 namespace demfoam {
 
 class ParticleCoupling {
   public:
-    /// dict: constant/couplingProperties; rho: fluid density, kg/m^3; g: gravity, m/s^2.
-    ParticleCoupling(const Foam::fvMesh& mesh, const Foam::dictionary& dict, dem::Simulation& sim,
-                     Foam::scalar rho, const Foam::vector& g);
+    /// dict: constant/couplingProperties; particles: the DEM's store, read at every map and
+    /// given its loads (kept by reference: it must outlive this); rho: fluid density, kg/m^3;
+    /// g: gravity, m/s^2.
+    ParticleCoupling(const Foam::fvMesh& mesh, const Foam::dictionary& dict,
+                     dem::ParticleStore& particles, Foam::scalar rho, const Foam::vector& g);
 
     /// Maps the particles as they are now; U: the fluid velocity their slip is taken against.
     void map(const Foam::volVectorField& U, const Foam::volScalarField& nu);
@@ -138,7 +135,7 @@ class ParticleCoupling {
     std::vector<Foam::label> near_;
 
     const Foam::fvMesh& mesh_;
-    dem::Simulation& sim_;
+    dem::ParticleStore& particles_;
     Foam::scalar rho_;
     Foam::vector g_;
     std::unique_ptr<DragLaw> drag_;

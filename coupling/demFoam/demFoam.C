@@ -120,7 +120,7 @@ int main(int argc, char* argv[])
 
     demfoam::ParticleCoupling coupling
     (
-        mesh, couplingProperties, sim, rhoFluid.value(),
+        mesh, couplingProperties, sim.particles, rhoFluid.value(),
         vector(sim.gravity.x(), sim.gravity.y(), sim.gravity.z())
     );
     coupling.map(U, laminarTransport.nu()());
