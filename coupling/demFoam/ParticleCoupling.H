@@ -27,6 +27,15 @@
 
 namespace demfoam {
 
+/// The DEM's vectors and OpenFOAM's, component by component (the same doubles). Inline: the
+/// map's inner loops use them.
+inline Foam::vector toFoam(const dem::Vec3& v) {
+    return Foam::vector(v.x(), v.y(), v.z());
+}
+inline dem::Vec3 toDem(const Foam::vector& v) {
+    return dem::Vec3(v.x(), v.y(), v.z());
+}
+
 class ParticleCoupling {
   public:
     /// dict: constant/couplingProperties; particles: the DEM's store, read at every map and
