@@ -10,6 +10,22 @@ namespace demfoam {
 
 using namespace Foam;
 
+namespace {
+/// A model's coefficients from couplingProperties, read by OpenFOAM: a malformed or missing
+/// entry is its usual fatal error, naming the file and the key.
+class DictionaryCoefficients final : public ModelCoefficients {
+  public:
+    explicit DictionaryCoefficients(const dictionary& dict) : dict_(dict) {}
+    long integer(const std::string& key, long fallback) const override {
+        return dict_.getOrDefault<label>(word(key), label(fallback));
+    }
+    double number(const std::string& key) const override { return dict_.get<scalar>(word(key)); }
+
+  private:
+    const dictionary& dict_;
+};
+} // namespace
+
 ParticleCoupling::ParticleCoupling(const fvMesh& mesh, const dictionary& dict,
                                    dem::ParticleStore& particles, scalar rho, const vector& g)
     : mesh_(mesh), particles_(particles), rho_(rho), g_(g), solid_(mesh.nCells(), 0.0),
@@ -20,22 +36,13 @@ ParticleCoupling::ParticleCoupling(const fvMesh& mesh, const dictionary& dict,
     } catch (const std::invalid_argument& e) {
         FatalIOErrorInFunction(dict) << "drag: " << e.what() << exit(FatalIOError);
     }
-    model_ = dict.getOrDefault<word>("voidFraction", "divided");
-    if (model_ != "centre" && model_ != "divided" && model_ != "smoothed")
-        FatalIOErrorInFunction(dict)
-            << "voidFraction: expected one of centre, divided, smoothed; got '" << model_ << "'"
-            << exit(FatalIOError);
-    centreOnly_ = model_ == "centre";
-    samples_ = dict.getOrDefault<label>("samplesPerDiameter", 3);
-    if (samples_ < 1)
-        FatalIOErrorInFunction(dict)
-            << "samplesPerDiameter: expected >= 1, got " << samples_ << exit(FatalIOError);
-    if (model_ == "smoothed") {
-        smoothingLength_ = dict.get<scalar>("smoothingLength");
-        if (!(smoothingLength_ > 0))
-            FatalIOErrorInFunction(dict) << "smoothingLength: expected > 0 (m), got "
-                                         << smoothingLength_ << exit(FatalIOError);
+    const word voidFractionName = dict.getOrDefault<word>("voidFraction", "divided");
+    try {
+        voidFraction_ = makeVoidFractionModel(voidFractionName, DictionaryCoefficients(dict));
+    } catch (const std::invalid_argument& e) {
+        FatalIOErrorInFunction(dict) << "voidFraction: " << e.what() << exit(FatalIOError);
     }
+    centreOnly_ = voidFraction_->samplesPerDiameter() == VoidFractionModel::kCentreOnly;
     alphaMin_ = dict.getOrDefault<scalar>("alphaMin", 0.3);
     if (!(alphaMin_ > 0 && alphaMin_ < 1))
         FatalIOErrorInFunction(dict)

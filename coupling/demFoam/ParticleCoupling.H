@@ -16,6 +16,7 @@
 #pragma once
 
 #include "DragLaw.hpp"
+#include "VoidFractionModel.hpp"
 #include "core/Types.hpp"
 #include "fluid/FluidCoupling.hpp"
 
@@ -88,7 +89,11 @@ class ParticleCoupling {
         Foam::label cell;
         Foam::scalar weight;
     };
-    void smooth(Foam::scalarField& solid) const;
+    /// The void fraction per cell from the mapped solid volume: smoothed where the model says
+    /// so, bounded below by alphaMin.
+    void fillVoidFraction(Foam::scalarField& eps) const;
+    /// One implicit diffusion step of the solid fraction over `length` (m).
+    void smooth(Foam::scalarField& solid, Foam::scalar length) const;
     /// Adds weight w of a particle's volume to cell, merging with its share there (its shares
     /// are shares[first, end)).
     static void addShare(std::vector<Share>& shares, std::size_t first, Foam::label cell,
@@ -148,11 +153,9 @@ class ParticleCoupling {
     Foam::scalar rho_;
     Foam::vector g_;
     std::unique_ptr<DragLaw> drag_;
-    Foam::word model_;                 ///< centre | divided | smoothed
-    bool centreOnly_ = false;          ///< model_ is centre
-    Foam::label samples_ = 3;          ///< lattice points across a particle (divided, smoothed)
-    Foam::scalar smoothingLength_ = 0; ///< smoothed: diffusion length, m
-    Foam::scalar alphaMin_ = 0.3;      ///< lower bound of the void fraction
+    std::unique_ptr<VoidFractionModel> voidFraction_;
+    bool centreOnly_ = false; ///< voidFraction_ maps the centre only (asked once, not per particle)
+    Foam::scalar alphaMin_ = 0.3; ///< lower bound of the void fraction
     bool pressureForce_ = true, viscousForce_ = false;
     Foam::label interval_ = 1;
 

@@ -22,12 +22,16 @@ void ParticleCoupling::map(const volVectorField& U, const volScalarField& nu) {
     K_.assign(n, 0.0);
     volume_.assign(n, 0.0);
     v_.assign(n, dem::Vec3::Zero());
-    // the shapes' sample lattices: new shapes may have come with an inlet
-    if (lattices_.empty())
-        lattices_.push_back(dem::sampleLattice(dem::Vec3::Ones(), nullptr, samples_));
-    while (lattices_.size() < p.shapes.size() + 1) {
-        const dem::Superquadric& s = p.shapes[lattices_.size() - 1].geometry;
-        lattices_.push_back(dem::sampleLattice(s.halfAxes, &s, samples_));
+    // the shapes' sample lattices (none for the centre only): new shapes may have come with an
+    // inlet
+    if (!centreOnly_) {
+        const int samples = voidFraction_->samplesPerDiameter();
+        if (lattices_.empty())
+            lattices_.push_back(dem::sampleLattice(dem::Vec3::Ones(), nullptr, samples));
+        while (lattices_.size() < p.shapes.size() + 1) {
+            const dem::Superquadric& s = p.shapes[lattices_.size() - 1].geometry;
+            lattices_.push_back(dem::sampleLattice(s.halfAxes, &s, samples));
+        }
     }
 
     // 1. each particle's cells and shares, one particle at a time (its points stay in cache).
@@ -153,11 +157,7 @@ void ParticleCoupling::map(const volVectorField& U, const volScalarField& nu) {
 
     // the void fraction the drag sees: after smoothing and the lower bound
     scalarField eps(mesh_.nCells());
-    {
-        scalarField s(solid_ / mesh_.V().field());
-        if (model_ == "smoothed") smooth(s);
-        eps = max(1.0 - s, alphaMin_);
-    }
+    fillVoidFraction(eps);
     // the fluid state at each particle (summed over ranks)
     List<scalar>& epsAt = epsAt_;
     List<scalar>& nuAt = nuAt_;
