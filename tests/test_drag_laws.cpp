@@ -1,12 +1,14 @@
 // Drag laws (coupling/models), each against its published formula and the limits it must meet:
 // Stokes for a lone sphere at small Re, Ergun's pressure drop for Gidaspow's dense branch,
 // Carman-Kozeny for Koch-Hill's dense Stokes limit, the standard drag curve for
-// Schiller-Naumann; and selection by name.
-#include "DragLaws.hpp"
+// Schiller-Naumann; and selection by name. Each law comes from the table by its name (its class
+// is private to its file).
+#include "DragLaw.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 using namespace demfoam;
@@ -63,72 +65,72 @@ TEST(DragLaws, SchillerNaumannFollowsTheStandardDragCurve) {
     EXPECT_NEAR(schillerNaumannCd(100.0), 1.09, 0.05 * 1.09);
     EXPECT_DOUBLE_EQ(schillerNaumannCd(2000.0), 0.44);
     // K = 1/2 rho Cd A |u - v| at Re = 100
-    SchillerNaumannDrag law;
+    const std::unique_ptr<DragLaw> law = makeDragLaw("SchillerNaumann");
     const DragInput in = water(1e-3, 0.1);
     const double cd = 24.0 / 100.0 * (1.0 + 0.15 * std::pow(100.0, 0.687));
-    EXPECT_NEAR(law.coefficient(in), 0.5 * 1000.0 * cd * M_PI / 4.0 * 1e-6 * 0.1, 1e-12);
+    EXPECT_NEAR(law->coefficient(in), 0.5 * 1000.0 * cd * M_PI / 4.0 * 1e-6 * 0.1, 1e-12);
     // crowding does not change it
-    EXPECT_DOUBLE_EQ(law.coefficient(water(1e-3, 0.1, 0.5)), law.coefficient(in));
+    EXPECT_DOUBLE_EQ(law->coefficient(water(1e-3, 0.1, 0.5)), law->coefficient(in));
 }
 
 TEST(DragLaws, GidaspowGivesErgunsPressureDropInAFixedBed) {
-    GidaspowDrag law;
+    const std::unique_ptr<DragLaw> law = makeDragLaw("Gidaspow");
     for (const double eps : {0.36, 0.45, 0.6, 0.75})
         for (const double Us : {1e-4, 1e-2, 0.3}) {
-            const double g = bedGradient(law, eps, 1e-3, Us, 1000.0, 1e-3);
+            const double g = bedGradient(*law, eps, 1e-3, Us, 1000.0, 1e-3);
             const double e = ergunGradient(eps, 1e-3, Us, 1000.0, 1e-3);
             EXPECT_NEAR(g, e, 1e-10 * e) << "eps " << eps << " Us " << Us;
         }
 }
 
 TEST(DragLaws, GidaspowDiluteBranchIsWenYu) {
-    GidaspowDrag law;
+    const std::unique_ptr<DragLaw> law = makeDragLaw("Gidaspow");
     const double eps = 0.9, d = 1e-3, slip = 0.05;
     const DragInput in = water(d, slip, eps);
     const double Re = eps * 1000.0 * slip * d / 1e-3; // 45
     const double cd = 24.0 / Re * (1.0 + 0.15 * std::pow(Re, 0.687));
     const double beta = 0.75 * cd * eps * (1 - eps) * 1000.0 * slip / d * std::pow(eps, -2.65);
-    EXPECT_NEAR(law.coefficient(in), beta * M_PI / 6.0 * d * d * d / (1 - eps), 1e-12);
+    EXPECT_NEAR(law->coefficient(in), beta * M_PI / 6.0 * d * d * d / (1 - eps), 1e-12);
 }
 
 TEST(DragLaws, DiFeliceMatchesItsFormula) {
-    DiFeliceDrag law;
+    const std::unique_ptr<DragLaw> law = makeDragLaw("DiFelice");
     const double eps = 0.7, d = 2e-3, slip = 0.04;
     const double Re = eps * 1000.0 * slip * d / 1e-3; // 56
     const double cd = std::pow(0.63 + 4.8 / std::sqrt(Re), 2);
     const double chi = 3.7 - 0.65 * std::exp(-std::pow(1.5 - std::log10(Re), 2) / 2.0);
     const double F = 0.5 * 1000.0 * cd * M_PI / 4.0 * d * d * slip * slip * std::pow(eps, 2 - chi);
-    EXPECT_NEAR(law.coefficient(water(d, slip, eps)) * slip, F, 1e-12 * F);
+    EXPECT_NEAR(law->coefficient(water(d, slip, eps)) * slip, F, 1e-12 * F);
     // crowding raises the drag (chi > 2 for every Re)
-    EXPECT_GT(law.coefficient(water(d, slip, 0.5)), law.coefficient(water(d, slip, 0.9)));
+    EXPECT_GT(law->coefficient(water(d, slip, 0.5)), law->coefficient(water(d, slip, 0.9)));
 }
 
 TEST(DragLaws, KochHillDenseStokesLimitIsCarmanKozeny) {
     // phi >= 0.4: F0 = 10 phi / eps^3, so the fixed-bed gradient at Re -> 0 is
     // 180 mu phi^2 Us / (eps^3 d^2), Carman-Kozeny's
-    KochHillDrag law;
+    const std::unique_ptr<DragLaw> law = makeDragLaw("KochHill");
     for (const double eps : {0.4, 0.5, 0.6}) {
         const double Us = 1e-7, d = 1e-3, phi = 1 - eps;
-        const double g = bedGradient(law, eps, d, Us, 1000.0, 1e-3);
+        const double g = bedGradient(*law, eps, d, Us, 1000.0, 1e-3);
         const double ck = 180.0 * 1e-3 * phi * phi * Us / (eps * eps * eps * d * d);
         EXPECT_NEAR(g, ck, 1e-5 * ck) << eps;
     }
     // and it grows with Re through F3
-    EXPECT_GT(law.coefficient(water(1e-3, 0.1, 0.6)), law.coefficient(water(1e-3, 0.001, 0.6)));
+    EXPECT_GT(law->coefficient(water(1e-3, 0.1, 0.6)), law->coefficient(water(1e-3, 0.001, 0.6)));
 }
 
 TEST(DragLaws, BeetstraMatchesItsFormula) {
-    BeetstraDrag law;
+    const std::unique_ptr<DragLaw> law = makeDragLaw("Beetstra");
     const double eps = 0.6, phi = 0.4, d = 1e-3, slip = 0.02;
     const double Re = eps * 1000.0 * slip * d / 1e-3; // 12
     const double f = 10 * phi / (eps * eps) + eps * eps * (1 + 1.5 * std::sqrt(phi)) +
                      0.413 * Re / (24 * eps * eps) *
                          (1 / eps + 3 * eps * phi + 8.4 * std::pow(Re, -0.343)) /
                          (1 + std::pow(10.0, 3 * phi) * std::pow(Re, -(1 + 4 * phi) / 2));
-    EXPECT_NEAR(law.coefficient(water(d, slip, eps)), 3 * M_PI * 1e-3 * d * eps * f, 1e-15);
+    EXPECT_NEAR(law->coefficient(water(d, slip, eps)), 3 * M_PI * 1e-3 * d * eps * f, 1e-15);
     // a dense bed at small Re: Carman-Kozeny's 180 mu phi^2 Us / (eps^3 d^2) (the 10 phi / eps^2
     // term) to the few per cent of the dilute correction
-    const double g = bedGradient(law, 0.45, d, 1e-6, 1000.0, 1e-3);
+    const double g = bedGradient(*law, 0.45, d, 1e-6, 1000.0, 1e-3);
     const double ck = 180.0 * 1e-3 * 0.55 * 0.55 * 1e-6 / (std::pow(0.45, 3) * d * d);
     EXPECT_NEAR(g, ck, 0.03 * ck);
 }

@@ -1,8 +1,9 @@
 // Drag laws for unresolved CFD-DEM: the momentum exchange coefficient K of one particle, so that
 // the fluid pushes it with F = K (u - v) (u: fluid velocity at the particle, v: its velocity).
 // Plain C++ with no OpenFOAM types, so each law is tested against its formula without a mesh
-// (tests/test_drag_laws.cpp). A law is one file: a class and its line in dragLawTable()
-// (DragLawTable.cpp); constant/couplingProperties names it (`drag DiFelice;`).
+// (tests/test_drag_laws.cpp). A law is one file, its class and the factory that makes it
+// (makeDiFeliceDrag()), plus its row in dragLawTable() (DragLawTable.cpp);
+// constant/couplingProperties names it (`drag DiFelice;`).
 //
 // Conventions: Re = rho |u - v| d / mu (particle Reynolds number on the slip speed; some laws
 // use eps Re, the superficial one); eps is the fluid volume fraction at the particle; d its
@@ -11,11 +12,10 @@
 // the pressure gradient force -V grad p on the particle, a fixed bed's pressure drop follows.
 #pragma once
 
-#include <functional>
+#include "ModelTable.hpp"
+
 #include <memory>
 #include <string>
-#include <utility>
-#include <vector>
 
 namespace demfoam {
 
@@ -42,8 +42,8 @@ double schillerNaumannCd(double Re);
 /// Stokes' K = 3 pi mu d, the small-Re limit every law meets for a lone particle.
 double stokesCoefficient(const DragInput& in);
 
-using DragLawFactory = std::function<std::unique_ptr<DragLaw>()>;
-const std::vector<std::pair<std::string, DragLawFactory>>& dragLawTable();
+using DragLawFactory = std::unique_ptr<DragLaw> (*)();
+const ModelTable<DragLawFactory>& dragLawTable();
 /// The law called `name`; throws std::invalid_argument listing the known names otherwise.
 std::unique_ptr<DragLaw> makeDragLaw(const std::string& name);
 

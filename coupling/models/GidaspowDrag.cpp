@@ -1,8 +1,18 @@
-#include "DragLaws.hpp"
+// Gidaspow (1994): Ergun below eps = 0.8, Wen and Yu above; beta per unit volume of mixture,
+// K = beta V_p / (1 - eps).
+#include "DragLaw.hpp"
 
 #include <cmath>
 
 namespace demfoam {
+
+namespace {
+class GidaspowDrag final : public DragLaw {
+  public:
+    std::string name() const override { return "Gidaspow"; }
+    double coefficient(const DragInput& in) const override;
+};
+} // namespace
 
 double GidaspowDrag::coefficient(const DragInput& in) const {
     const double eps = in.voidFraction, phi = 1.0 - eps, d = in.diameter;
@@ -18,6 +28,10 @@ double GidaspowDrag::coefficient(const DragInput& in) const {
     // Cd |u - v| = (Cd Re) mu / (eps rho d)
     return 0.75 * cdRe * in.mu / (eps * in.rho * d) * eps * in.rho / d * std::pow(eps, -2.65) *
            volume;
+}
+
+std::unique_ptr<DragLaw> makeGidaspowDrag() {
+    return std::make_unique<GidaspowDrag>();
 }
 
 } // namespace demfoam
