@@ -1,4 +1,4 @@
-# coupling: the OpenFOAM side. models/ is plain C++ (drag laws, void fraction sampling), built
+# coupling: the OpenFOAM side. models/ is plain C++ (drag laws, void-fraction models), built
 # always and unit-tested without a mesh; demFoam/ is the solver, built when OpenFOAM v1912 and
 # its headers are there (tools/openfoam/).
 file(GLOB COUPLING_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/models/*.cpp)

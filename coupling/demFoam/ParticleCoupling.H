@@ -13,6 +13,10 @@
 // one the fluid loses, to round-off. In parallel every rank runs the same DEM; each maps the
 // particles onto its own cells, and per-particle sums are added across ranks, so all ranks give
 // every particle the same load (the DEM stays identical on every rank).
+//
+// The code by job: ParticleCoupling.C (settings, model selection), ParticleMapping.C (map and the
+// cell search), VoidFractionFields.C (void fraction, smoothing), ParticleLoads.C (giveLoads and
+// the reported sums).
 #pragma once
 
 #include "DragLaw.hpp"
