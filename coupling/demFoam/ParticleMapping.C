@@ -1,7 +1,8 @@
 // ParticleCoupling's map: every particle's shares of the cells it overlaps (shareParticle and
 // the cell search it uses, on the faces cached by cacheCells), then the particles' volume, drag
-// coefficient and velocity summed onto the cells. shareParticle and its helpers (nearCell,
-// faceBeyond, addShare) stay in this one file, so that they are inlined into its loops.
+// coefficient and velocity summed onto the cells. shareParticle and the helpers it calls
+// (faceBeyond, addShare, locate, nearCell) stay in this one translation unit, as they were
+// before the split: the compiler may inline them into its loops (it does all but nearCell).
 #include "ParticleCoupling.H"
 
 #include "fluid/FluidCoupling.hpp"
