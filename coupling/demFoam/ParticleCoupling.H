@@ -13,9 +13,14 @@
 // one the fluid loses, to round-off. In parallel every rank runs the same DEM; each maps the
 // particles onto its own cells, and per-particle sums are added across ranks, so all ranks give
 // every particle the same load (the DEM stays identical on every rank).
+//
+// The code by job: ParticleCoupling.C (settings, model selection), ParticleMapping.C (map and the
+// cell search), VoidFractionFields.C (void fraction, smoothing), ParticleLoads.C (giveLoads and
+// the reported sums).
 #pragma once
 
 #include "DragLaw.hpp"
+#include "VoidFractionModel.hpp"
 #include "core/Types.hpp"
 #include "fluid/FluidCoupling.hpp"
 
@@ -25,18 +30,24 @@
 #include <memory>
 #include <vector>
 
-namespace dem {
-class Simulation;
-struct ParticleStore;
-} // namespace dem
-
 namespace demfoam {
+
+/// The DEM's vectors and OpenFOAM's, component by component (the same doubles). Inline: the
+/// map's inner loops use them.
+inline Foam::vector toFoam(const dem::Vec3& v) {
+    return Foam::vector(v.x(), v.y(), v.z());
+}
+inline dem::Vec3 toDem(const Foam::vector& v) {
+    return dem::Vec3(v.x(), v.y(), v.z());
+}
 
 class ParticleCoupling {
   public:
-    /// dict: constant/couplingProperties; rho: fluid density, kg/m^3; g: gravity, m/s^2.
-    ParticleCoupling(const Foam::fvMesh& mesh, const Foam::dictionary& dict, dem::Simulation& sim,
-                     Foam::scalar rho, const Foam::vector& g);
+    /// dict: constant/couplingProperties; particles: the DEM's store, read at every map and
+    /// given its loads (kept by reference: it must outlive this); rho: fluid density, kg/m^3;
+    /// g: gravity, m/s^2.
+    ParticleCoupling(const Foam::fvMesh& mesh, const Foam::dictionary& dict,
+                     dem::ParticleStore& particles, Foam::scalar rho, const Foam::vector& g);
 
     /// Maps the particles as they are now; U: the fluid velocity their slip is taken against.
     void map(const Foam::volVectorField& U, const Foam::volScalarField& nu);
@@ -82,7 +93,11 @@ class ParticleCoupling {
         Foam::label cell;
         Foam::scalar weight;
     };
-    void smooth(Foam::scalarField& solid) const;
+    /// The void fraction per cell from the mapped solid volume: smoothed where the model says
+    /// so, bounded below by alphaMin.
+    void fillVoidFraction(Foam::scalarField& eps) const;
+    /// One implicit diffusion step of the solid fraction over `length` (m).
+    void smooth(Foam::scalarField& solid, Foam::scalar length) const;
     /// Adds weight w of a particle's volume to cell, merging with its share there (its shares
     /// are shares[first, end)).
     static void addShare(std::vector<Share>& shares, std::size_t first, Foam::label cell,
@@ -138,15 +153,13 @@ class ParticleCoupling {
     std::vector<Foam::label> near_;
 
     const Foam::fvMesh& mesh_;
-    dem::Simulation& sim_;
+    dem::ParticleStore& particles_;
     Foam::scalar rho_;
     Foam::vector g_;
     std::unique_ptr<DragLaw> drag_;
-    Foam::word model_;                 ///< centre | divided | smoothed
-    bool centreOnly_ = false;          ///< model_ is centre
-    Foam::label samples_ = 3;          ///< lattice points across a particle (divided, smoothed)
-    Foam::scalar smoothingLength_ = 0; ///< smoothed: diffusion length, m
-    Foam::scalar alphaMin_ = 0.3;      ///< lower bound of the void fraction
+    std::unique_ptr<VoidFractionModel> voidFraction_;
+    bool centreOnly_ = false; ///< voidFraction_ maps the centre only (asked once, not per particle)
+    Foam::scalar alphaMin_ = 0.3; ///< lower bound of the void fraction
     bool pressureForce_ = true, viscousForce_ = false;
     Foam::label interval_ = 1;
 
