@@ -78,6 +78,8 @@ def main():
                     target = module_of(ROOT / "demCore" / "src" / inc)
                 elif (f.parent / inc).exists():
                     target = module_of(f.parent / inc)
+                elif (ROOT / "coupling" / "models" / inc).exists():  # on coupling's include path
+                    target = module_of(ROOT / "coupling" / "models" / inc)
                 if target is None or target == mod:
                     continue  # OpenFOAM's own headers, or a file of the same module
                 if target not in layer:

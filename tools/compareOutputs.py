@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Compares two trees of run outputs file by file, to the last bit.
 
     tools/compareOutputs.py BEFORE AFTER [--show N]
@@ -63,12 +63,13 @@ def same(a, b):
 
 
 def main():
-    args = [a for a in sys.argv[1:] if not a.startswith("--")]
+    args, show = sys.argv[1:], 20
+    if "--show" in args:
+        k = args.index("--show")
+        show = int(args[k + 1])
+        del args[k:k + 2]
     if len(args) != 2:
         sys.exit(__doc__)
-    show = 20
-    if "--show" in sys.argv:
-        show = int(sys.argv[sys.argv.index("--show") + 1])
     before, after = files(args[0]), files(args[1])
     differ = [r for r in sorted(set(before) & set(after)) if not same(before[r], after[r])]
     only_before = sorted(set(before) - set(after))
