@@ -139,12 +139,15 @@ TEST(ModelFamilies, PlateCarriesWhatIsOnItAndNotWhatIsBesideIt) {
     s->initialise();
     while (s->time() < 0.3)
         s->step();
+    // (the store may have re-ordered them: find them by id)
+    const std::size_t on = s->particles.id[0] == 0 ? 0 : 1, beside = 1 - on;
     // at rest on it, pressed in by its weight: z = r - m g / k
-    const double sink = s->particles.mass[0] * 9.81 / kn;
-    EXPECT_NEAR(s->particles.x[0].z(), r - sink, 0.02 * sink);
-    EXPECT_LT(s->particles.v[0].norm(), 1e-3);
+    const double sink = s->particles.mass[on] * 9.81 / kn;
+    EXPECT_NEAR(s->particles.x[on].z(), r - sink, 0.02 * sink);
+    EXPECT_LT(s->particles.v[on].norm(), 1e-3);
     // the other fell freely past the plate's plane: 1/2 g t^2 below where it started
-    EXPECT_NEAR(s->particles.x[1].z(), r + 0.001 - 0.5 * 9.81 * s->time() * s->time(), 1e-6);
+    EXPECT_NEAR(s->particles.x[beside].z(), r + 0.001 - 0.5 * 9.81 * s->time() * s->time(),
+                1e-6);
 }
 
 TEST(ModelFamilies, RegionMassCountsWhatTheRegionHolds) {
