@@ -20,20 +20,22 @@ void Simulation::publishContacts() {
     const ParticleStore& p = particles;
     events_.clear();
     for (const ThreadLocal& tl : threadLocal_)
-        for (const ContactRecord& r : tl.counter.records) {
+        for (std::size_t k = 0; k < tl.counter.records.size(); ++k) {
+            const ContactRecord& r = tl.counter.records[k];
+            const ContactRecordGeometry& rg = tl.counter.geometry[k];
             ContactEvent e;
             e.i = r.i;
             e.idI = p.id[r.i];
             e.materialI = p.type[r.i];
             e.point = p.x[r.i] + r.armI;
-            e.normal = r.normal;
-            e.overlap = r.overlap;
+            e.normal = rg.normal;
+            e.overlap = rg.overlap;
             e.force = r.force;
             e.rollingTorque = r.rollingTorque;
             e.normalDamping = r.normalDamping;
             e.tangentialDamping = r.tangentialDamping;
             e.friction = r.friction;
-            e.slip = r.slip;
+            e.slip = rg.slip;
             // the relative motion as the energy books take it (EnergyBooks.cpp)
             Vec3 vRel = p.v[r.i] + p.omega[r.i].cross(r.armI);
             Vec3 wRel = p.omega[r.i];
@@ -46,7 +48,7 @@ void Simulation::publishContacts() {
             } else {
                 const Wall& wall = *walls[static_cast<std::size_t>(-1 - r.j)];
                 e.wall = -1 - r.j;
-                e.facet = r.facet;
+                e.facet = rg.facet;
                 e.materialJ = wall.material();
                 vRel -= wall.surfaceVelocity(e.point);
                 wRel -= wall.angularVelocity();

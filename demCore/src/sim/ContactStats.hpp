@@ -42,19 +42,24 @@ struct ContactStats {
     }
 };
 
-/// One contact of the step as the energy books and the contact events need it: its bodies, arms,
-/// geometry and dissipative force parts. Kept only while something reads them (energy books or
-/// a contact observer, Simulation::step).
+/// One contact of the step as the energy books need it: its bodies, arms and dissipative force
+/// parts. Kept only while something reads them (energy books or a contact observer).
 struct ContactRecord {
     std::uint32_t i;
     std::int32_t j;  ///< particle index, or -1 - wall index for a wall
     Vec3 armI, armJ; ///< centre to contact point
     Vec3 force;      ///< total on i
     Vec3 normalDamping, tangentialDamping, friction, rollingTorque;
-    Vec3 normal;         ///< unit, from j (or the wall) into i
-    double overlap;      ///< m
-    std::int32_t facet;  ///< a wall's element or triangle the loads are booked on; -1 for pairs
-    double slip = 0.0;   ///< spring energy released by sliding, J (book() sets it)
+};
+
+/// What the contact events need of a contact beyond its record: kept beside the records only
+/// while a contact observer watches (ContactCounter::keepGeometry), so that the energy books
+/// alone move no more memory than they need.
+struct ContactRecordGeometry {
+    Vec3 normal;        ///< unit, from j (or the wall) into i
+    double overlap;     ///< m
+    double slip;        ///< spring energy released by sliding, J
+    std::int32_t facet; ///< a wall's element or triangle the loads are booked on; -1 for pairs
 };
 
 /// One thread's statistics and energy records of the step.
@@ -62,11 +67,15 @@ struct ContactCounter {
     ContactStats stats;
     double slip = 0.0; ///< spring energy released while sliding, J
     std::vector<ContactRecord> records;
+    /// beside records[k] while keepGeometry is set (contact events), else empty
+    std::vector<ContactRecordGeometry> geometry;
+    bool keepGeometry = false;
 
     void clear() {
         stats = ContactStats{};
         slip = 0.0;
         records.clear();
+        geometry.clear();
     }
     /// One contact: its overlap over the smaller diameter and the energy in its springs.
     void count(double overlapFrac, double elasticEnergy) {
@@ -76,10 +85,12 @@ struct ContactCounter {
         stats.elasticEnergy += elasticEnergy;
     }
     void count(double overlapFrac, const ContactForce& f) { count(overlapFrac, f.elasticEnergy); }
-    void book(const ContactForce& f, const ContactRecord& r) {
+    /// Keeps the record of a contact (normal n, overlap, and the wall facet or -1).
+    void book(const ContactForce& f, const ContactRecord& r, const Vec3& n, double overlap,
+              std::int32_t facet) {
         slip += f.slipDissipation;
         records.push_back(r);
-        records.back().slip = f.slipDissipation;
+        if (keepGeometry) geometry.push_back({n, overlap, f.slipDissipation, facet});
     }
     void countShape(const ShapeContact& c) {
         ++stats.shapePairs;

@@ -60,6 +60,7 @@ void Simulation::pairContacts() {
     {
         ThreadLocal& tl = threadLocal_[omp_get_thread_num()];
         tl.counter.clear();
+        tl.counter.keepGeometry = !observers_.empty();
         if (shapes) {
             // once per particle, not once per pair (a body is in several); ends in a barrier
 #pragma omp for schedule(static)

@@ -268,9 +268,10 @@ template <class Law, bool Energy> void flushShapes(PairSweep& s, PendingShapes<L
         s.target.add(j, -f.force, -(aj.cross(f.force) + f.rollingTorque));
         s.counter.count(g.overlap / (2.0 * std::min(rei, rej)), f);
         if constexpr (Energy)
-            s.counter.book(f, {i, static_cast<std::int32_t>(j), ai, aj, f.force, f.normalDamping,
-                               f.tangentialDamping, f.friction, f.rollingTorque, c.normal,
-                               c.overlap, -1});
+            s.counter.book(f,
+                           {i, static_cast<std::int32_t>(j), ai, aj, f.force, f.normalDamping,
+                            f.tangentialDamping, f.friction, f.rollingTorque},
+                           c.normal, c.overlap, -1);
     }
     if constexpr (kLanes) runShapeLaw(s, lanes);
     pend.n = 0;
@@ -373,7 +374,8 @@ void sweepRows(PairSweep& s, std::size_t begin, std::size_t end) {
                     s.counter.book(f, {static_cast<std::uint32_t>(i), static_cast<std::int32_t>(j),
                                        Vec3(-ai * g.normal), Vec3(aj * g.normal), f.force,
                                        f.normalDamping, f.tangentialDamping, f.friction,
-                                       f.rollingTorque, g.normal, g.overlap, -1});
+                                       f.rollingTorque},
+                                   g.normal, g.overlap, -1);
             }
         }
         F[i] += Fi; // a row of this block: no other block writes there

@@ -82,8 +82,10 @@ void Simulation::initialise() {
     forceRebuild_ = true;
     computeForces();
     // the initial state has no step to book
-    for (auto& tl : threadLocal_)
+    for (auto& tl : threadLocal_) {
         tl.counter.records.clear();
+        tl.counter.geometry.clear();
+    }
 }
 
 void Simulation::chooseThreads() {

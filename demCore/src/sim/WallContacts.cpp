@@ -112,11 +112,12 @@ void Simulation::wallContacts() {
                 ++tl.counter.stats.wallContacts;
                 tl.counter.count(t.overlap / (2.0 * p.equivalentRadius(i)), f);
                 if (wallRecords_)
-                    tl.counter.book(f, {static_cast<std::uint32_t>(i),
-                                        -1 - static_cast<std::int32_t>(w), armI, Vec3::Zero(),
-                                        f.force, f.normalDamping, f.tangentialDamping, f.friction,
-                                        f.rollingTorque, t.normal, t.overlap,
-                                        t.facet >= 0 ? t.facet : t.element});
+                    tl.counter.book(f,
+                                    {static_cast<std::uint32_t>(i),
+                                     -1 - static_cast<std::int32_t>(w), armI, Vec3::Zero(),
+                                     f.force, f.normalDamping, f.tangentialDamping, f.friction,
+                                     f.rollingTorque},
+                                    t.normal, t.overlap, t.facet >= 0 ? t.facet : t.element);
             }
             wc.touch = next; // touches that ended are forgotten
         };
