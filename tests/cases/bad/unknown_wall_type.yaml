@@ -1,5 +1,5 @@
 # expect: dem.yaml:32:
-# expect: key 'walls[0].type': expected one of: plane, box, cylinder, mesh, mill, hopper, screenDeck, chute, terrain, got 'sphere'
+# expect: key 'walls[0].type': expected one of: plane, box, cylinder, mesh, mill, hopper, screenDeck, chute, terrain, plate, got 'sphere'
 # defect: wall type that does not exist
 time:
   endTime: 0.01
