@@ -36,25 +36,19 @@ void Simulation::publishContacts() {
             e.tangentialDamping = r.tangentialDamping;
             e.friction = r.friction;
             e.slip = rg.slip;
-            // the relative motion as the energy books take it (EnergyBooks.cpp)
-            Vec3 vRel = p.v[r.i] + p.omega[r.i].cross(r.armI);
-            Vec3 wRel = p.omega[r.i];
             if (r.j >= 0) {
                 e.j = r.j;
                 e.idJ = p.id[static_cast<std::size_t>(r.j)];
                 e.materialJ = p.type[static_cast<std::size_t>(r.j)];
-                vRel -= p.v[r.j] + p.omega[r.j].cross(r.armJ);
-                wRel -= p.omega[r.j];
             } else {
-                const Wall& wall = *walls[static_cast<std::size_t>(-1 - r.j)];
                 e.wall = -1 - r.j;
                 e.facet = rg.facet;
-                e.materialJ = wall.material();
-                vRel -= wall.surfaceVelocity(e.point);
-                wRel -= wall.angularVelocity();
+                e.materialJ = walls[static_cast<std::size_t>(e.wall)]->material();
             }
-            e.velocity = vRel;
-            e.angularVelocity = wRel;
+            // the relative motion as the energy books take it
+            const RelativeMotion m = relativeMotion(r);
+            e.velocity = m.velocity;
+            e.angularVelocity = m.spin;
             events_.push_back(e);
         }
     bool collisions = false;

@@ -7,21 +7,12 @@
 namespace dem {
 
 void Simulation::bookRecords(const std::vector<ContactRecord>& records, EnergyTally& t) const {
-    const ParticleStore& p = particles;
     for (const ContactRecord& r : records) {
-        Vec3 vRel = p.v[r.i] + p.omega[r.i].cross(r.armI);
-        Vec3 wRel = p.omega[r.i];
-        if (r.j >= 0) {
-            vRel -= p.v[r.j] + p.omega[r.j].cross(r.armJ);
-            wRel -= p.omega[r.j];
-        } else {
-            const Wall& wall = *walls[-1 - r.j];
-            const Vec3 vw = wall.surfaceVelocity(p.x[r.i] + r.armI);
-            const Vec3 ww = wall.angularVelocity();
-            vRel -= vw;
-            wRel -= ww;
-            t.wallWork += dt * (r.force.dot(vw) + r.rollingTorque.dot(ww));
-        }
+        const RelativeMotion m = relativeMotion(r);
+        const Vec3& vRel = m.velocity;
+        const Vec3& wRel = m.spin;
+        if (r.j < 0)
+            t.wallWork += dt * (r.force.dot(m.wallVelocity) + r.rollingTorque.dot(m.wallSpin));
         t.normalDamping -= dt * r.normalDamping.dot(vRel);
         t.tangentialDamping -= dt * r.tangentialDamping.dot(vRel);
         t.friction -= dt * r.friction.dot(vRel);

@@ -178,6 +178,28 @@ class Simulation {
     /// The step's contact events to the observers, once the velocities are synchronised.
     void publishContacts();
     void bookRecords(const std::vector<ContactRecord>& records, EnergyTally& t) const;
+    /// The relative motion at a recorded contact with the particles' velocities now: i's
+    /// surface velocity and spin less j's, or less the wall's (given too); shared by the
+    /// energy books and the contact events, which must take the same numbers.
+    struct RelativeMotion {
+        Vec3 velocity, spin;
+        Vec3 wallVelocity = Vec3::Zero(), wallSpin = Vec3::Zero();
+    };
+    DEM_ALWAYS_INLINE RelativeMotion relativeMotion(const ContactRecord& r) const {
+        const ParticleStore& p = particles;
+        RelativeMotion m{p.v[r.i] + p.omega[r.i].cross(r.armI), p.omega[r.i]};
+        if (r.j >= 0) {
+            m.velocity -= p.v[r.j] + p.omega[r.j].cross(r.armJ);
+            m.spin -= p.omega[r.j];
+        } else {
+            const Wall& wall = *walls[static_cast<std::size_t>(-1 - r.j)];
+            m.wallVelocity = wall.surfaceVelocity(p.x[r.i] + r.armI);
+            m.wallSpin = wall.angularVelocity();
+            m.velocity -= m.wallVelocity;
+            m.spin -= m.wallSpin;
+        }
+        return m;
+    }
     PairKernel pairKernel() const;
     /// the laws by type pair as plain pointers, and the pair loop for them: set up on the first
     /// step after the laws change, so the step itself allocates nothing
