@@ -161,20 +161,32 @@ TriangleMesh::TriangleMesh(const std::vector<Triangle>& soup) {
 }
 
 void TriangleMesh::buildGrid() {
-    // cells about the size of a typical triangle, at most ~2 million of them
-    double meanExtent = 0.0;
-    for (const auto& t : tri_) {
-        Vec3 a = vertex_[t[0]], b = a;
-        for (int k = 1; k < 3; ++k)
-            a = a.cwiseMin(vertex_[t[k]]), b = b.cwiseMax(vertex_[t[k]]);
-        meanExtent += (b - a).maxCoeff();
+    // Cells about as wide as a typical triangle is *narrow* (twice its area over its longest
+    // edge): a tessellated shell or cap is made of long thin triangles, and binning them by
+    // their bounding boxes into cells as long as they are put hundreds of triangles into each
+    // cell. Each triangle goes into the cells it passes near (centre within half a cell
+    // diagonal of it), not into every cell of its box. At most ~2 million cells.
+    std::vector<double> width;
+    width.reserve(tri_.size());
+    for (std::size_t t = 0; t < tri_.size(); ++t) {
+        if (isDegenerate(t)) continue;
+        double longest = 0.0;
+        for (int k = 0; k < 3; ++k)
+            longest = std::max(longest, (vertex_[tri_[t][(k + 1) % 3]] - vertex_[tri_[t][k]]).norm());
+        width.push_back(2.0 * area_[t] / longest);
     }
-    meanExtent /= static_cast<double>(tri_.size());
     const Vec3 size = hi_ - lo_;
-    cell_ = std::max({meanExtent, size.maxCoeff() / 128.0, 1e-12});
+    double typical = size.maxCoeff();
+    if (!width.empty()) {
+        auto mid = width.begin() + static_cast<std::ptrdiff_t>(width.size() / 2);
+        std::nth_element(width.begin(), mid, width.end());
+        typical = *mid;
+    }
+    cell_ = std::max({typical, size.maxCoeff() / 128.0, 1e-12});
     for (int a = 0; a < 3; ++a)
         dims_[a] = std::max(1, static_cast<int>(std::ceil(size[a] / cell_)));
     const std::size_t nCells = static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2];
+    const double halfDiagonal2 = 0.75 * cell_ * cell_ * (1.0 + 1e-9);
     auto cellRange = [&](const Vec3& a, const Vec3& b, std::array<int, 3>& i0,
                          std::array<int, 3>& i1) {
         for (int k = 0; k < 3; ++k) {
@@ -187,7 +199,7 @@ void TriangleMesh::buildGrid() {
     auto cellIndex = [&](int x, int y, int z) {
         return (static_cast<std::size_t>(z) * dims_[1] + y) * dims_[0] + x;
     };
-    // two passes (count, then fill) over the cells each triangle's box covers
+    // two passes (count, then fill) over the cells each triangle passes near
     cellStart_.assign(nCells + 1, 0);
     for (int pass = 0; pass < 2; ++pass) {
         std::vector<std::uint32_t> cursor;
@@ -199,14 +211,23 @@ void TriangleMesh::buildGrid() {
         }
         for (std::size_t t = 0; t < tri_.size(); ++t) {
             if (isDegenerate(t)) continue;
-            Vec3 a = vertex_[tri_[t][0]], b = a;
-            for (int k = 1; k < 3; ++k)
-                a = a.cwiseMin(vertex_[tri_[t][k]]), b = b.cwiseMax(vertex_[tri_[t][k]]);
+            const Vec3 &va = vertex_[tri_[t][0]], &vb = vertex_[tri_[t][1]],
+                       &vc = vertex_[tri_[t][2]];
+            const Vec3 a = va.cwiseMin(vb).cwiseMin(vc), b = va.cwiseMax(vb).cwiseMax(vc);
             std::array<int, 3> i0, i1;
             cellRange(a, b, i0, i1);
+            const bool one = i0 == i1;
             for (int z = i0[2]; z <= i1[2]; ++z)
                 for (int y = i0[1]; y <= i1[1]; ++y)
                     for (int x = i0[0]; x <= i1[0]; ++x) {
+                        if (!one) {
+                            // conservative: every point of the cell is within half a diagonal
+                            // of its centre, so a triangle meeting the cell passes this test
+                            const Vec3 mid = lo_ + cell_ * Vec3(x + 0.5, y + 0.5, z + 0.5);
+                            if ((nearestOnTriangle(mid, va, vb, vc).p - mid).squaredNorm() >
+                                halfDiagonal2)
+                                continue;
+                        }
                         const std::size_t c = cellIndex(x, y, z);
                         if (pass == 0)
                             ++cellStart_[c + 1];
@@ -324,6 +345,9 @@ void TriangleMesh::gather(const Vec3& c, double reach, std::vector<std::int32_t>
                     cand.push_back(t);
                 }
             }
+    // in triangle order: what a query finds (which triangle reports a shared edge or vertex
+    // first) must not depend on the grid's cells, nor on the box the query covered
+    std::sort(cand.begin(), cand.end());
 }
 
 void TriangleMesh::trianglesNear(const Vec3& c, double reach,

@@ -76,8 +76,8 @@ class TriangleMesh {
     /// feature, nearest first; writes at most maxOut into out and returns how many.
     int nearestPoints(const Vec3& c, double reach, MeshPoint* out, int maxOut) const;
 
-    /// The triangles whose nearest point to c is closer than reach, each once, in no particular
-    /// order (degenerate ones never). Replaces the contents of out.
+    /// The triangles whose nearest point to c is closer than reach, each once, in
+    /// ascending order (degenerate ones never). Replaces the contents of out.
     void trianglesNear(const Vec3& c, double reach, std::vector<std::int32_t>& out) const;
 
     // ---- topology (for the contact of shaped particles) ----
@@ -125,7 +125,8 @@ class TriangleMesh {
     /// Is the nearest point p of feature f a local minimum seen from c?
     bool inNormalCone(std::int32_t feature, const Vec3& p, const Vec3& c) const;
     void buildGrid();
-    /// The triangles in the grid cells the box [c - reach, c + reach] covers, each once.
+    /// The triangles in the grid cells the box [c - reach, c + reach] covers, each once, in
+    /// triangle order (a superset of those within reach).
     void gather(const Vec3& c, double reach, std::vector<std::int32_t>& cand) const;
 
     std::vector<Vec3> vertex_;
