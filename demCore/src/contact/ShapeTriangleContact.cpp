@@ -144,7 +144,7 @@ ArcPoint minimise(const Arc& arc, const ArcPoint& lo, const ArcPoint& hi) {
 } // namespace
 
 int shapeMeshContacts(const TriangleMesh& mesh, const ContactBody& body, MeshShapeTouch* out,
-                      int maxOut) {
+                      int maxOut, const std::int32_t* among, std::size_t nAmong) {
     const double R = body.radius;
     const Vec3& c = body.x;
     // per-thread scratch; the stamps mark what this query has seen (unique per query, so one
@@ -157,7 +157,10 @@ int shapeMeshContacts(const TriangleMesh& mesh, const ContactBody& body, MeshSha
     thread_local std::vector<double> bestScore;
     thread_local std::vector<char> owned, near;
     thread_local std::vector<MeshShapeTouch> found;
-    mesh.trianglesNear(c, R, cand);
+    if (among)
+        mesh.trianglesNearAmong(c, R, among, nAmong, cand);
+    else
+        mesh.trianglesNear(c, R, cand);
     if (cand.empty()) return 0;
     const std::size_t nc = cand.size();
     const auto nT = static_cast<std::int32_t>(mesh.nTriangles());

@@ -46,7 +46,9 @@ struct MeshShapeTouch {
 
 /// The contacts of `body` (in the mesh's frame; `radius` its bounding radius) with the mesh,
 /// deepest first; writes at most maxOut and returns how many. A pure query (thread-safe).
+/// among: look only at these triangles (ascending; TriangleMesh::nearestPointsAmong), not the
+/// whole mesh.
 int shapeMeshContacts(const TriangleMesh& mesh, const ContactBody& body, MeshShapeTouch* out,
-                      int maxOut);
+                      int maxOut, const std::int32_t* among = nullptr, std::size_t nAmong = 0);
 
 } // namespace dem

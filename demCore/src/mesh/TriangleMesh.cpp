@@ -352,16 +352,20 @@ void TriangleMesh::gather(const Vec3& c, double reach, std::vector<std::int32_t>
 
 void TriangleMesh::trianglesNear(const Vec3& c, double reach,
                                  std::vector<std::int32_t>& out) const {
-    gather(c, reach, out);
+    thread_local std::vector<std::int32_t> cand;
+    gather(c, reach, cand);
+    trianglesNearAmong(c, reach, cand.data(), cand.size(), out);
+}
+
+void TriangleMesh::trianglesNearAmong(const Vec3& c, double reach, const std::int32_t* among,
+                                      std::size_t nAmong, std::vector<std::int32_t>& out) const {
+    out.clear();
     const double reach2 = reach * reach;
-    out.erase(std::remove_if(out.begin(), out.end(),
-                             [&](std::int32_t t) {
-                                 const auto& v = tri_[static_cast<std::size_t>(t)];
-                                 const TriangleNearest q = nearestOnTriangle(
-                                     c, vertex_[v[0]], vertex_[v[1]], vertex_[v[2]]);
-                                 return !((c - q.p).squaredNorm() < reach2);
-                             }),
-              out.end());
+    for (std::size_t k = 0; k < nAmong; ++k) {
+        const auto& v = tri_[static_cast<std::size_t>(among[k])];
+        const TriangleNearest q = nearestOnTriangle(c, vertex_[v[0]], vertex_[v[1]], vertex_[v[2]]);
+        if ((c - q.p).squaredNorm() < reach2) out.push_back(among[k]);
+    }
 }
 
 bool TriangleMesh::shallowFold(std::int32_t a, std::int32_t b, const Vec3& c) const {
@@ -380,16 +384,20 @@ bool TriangleMesh::shallowFold(std::int32_t a, std::int32_t b, const Vec3& c) co
 }
 
 int TriangleMesh::nearestPoints(const Vec3& c, double reach, MeshPoint* out, int maxOut) const {
-    // candidate triangles, each once
     thread_local std::vector<std::int32_t> cand;
     gather(c, reach, cand);
+    return nearestPointsAmong(c, reach, cand.data(), cand.size(), out, maxOut);
+}
 
+int TriangleMesh::nearestPointsAmong(const Vec3& c, double reach, const std::int32_t* among,
+                                     std::size_t nAmong, MeshPoint* out, int maxOut) const {
     thread_local std::vector<MeshPoint> found;
     found.clear();
     const auto nT = static_cast<std::int32_t>(tri_.size());
     const auto nE = static_cast<std::int32_t>(edge_.size());
     const double reach2 = reach * reach;
-    for (const std::int32_t t : cand) {
+    for (std::size_t m = 0; m < nAmong; ++m) {
+        const std::int32_t t = among[m];
         const auto& v = tri_[static_cast<std::size_t>(t)];
         const TriangleNearest q = nearestOnTriangle(c, vertex_[v[0]], vertex_[v[1]], vertex_[v[2]]);
         const double d2 = (c - q.p).squaredNorm();

@@ -75,10 +75,18 @@ class TriangleMesh {
     /// Local minima of the distance from c to the surface that are closer than reach, one per
     /// feature, nearest first; writes at most maxOut into out and returns how many.
     int nearestPoints(const Vec3& c, double reach, MeshPoint* out, int maxOut) const;
+    /// nearestPoints looking only at the triangles among[0..nAmong) (ascending): the same answer
+    /// whenever they include every triangle within reach, as a list found with a larger reach
+    /// around a point nearby does (MeshWall keeps one per candidate particle).
+    int nearestPointsAmong(const Vec3& c, double reach, const std::int32_t* among,
+                           std::size_t nAmong, MeshPoint* out, int maxOut) const;
 
     /// The triangles whose nearest point to c is closer than reach, each once, in
     /// ascending order (degenerate ones never). Replaces the contents of out.
     void trianglesNear(const Vec3& c, double reach, std::vector<std::int32_t>& out) const;
+    /// trianglesNear among the triangles among[0..nAmong) (ascending), as nearestPointsAmong.
+    void trianglesNearAmong(const Vec3& c, double reach, const std::int32_t* among,
+                            std::size_t nAmong, std::vector<std::int32_t>& out) const;
 
     // ---- topology (for the contact of shaped particles) ----
 

@@ -125,7 +125,7 @@ void Simulation::computeForces() {
             lastSortStep_ = now;
         }
         nlist_.build(p, skin);
-        wallList_.build(p, walls, skin);
+        wallList_.build(p, walls, skin, nThreads_);
         forceRebuild_ = false;
     } else {
         wallList_.refreshMoving(p, walls);

@@ -135,6 +135,14 @@ void Simulation::wallContacts() {
         };
         WallTouch touch[Wall::kMaxTouches];
         FlatFace faces[Wall::kMaxTouches];
+        const std::int32_t* elements = wallList_.elements().data();
+        // a wall's touches: among the candidate's short list of elements where it keeps one
+        auto touchesOf = [&](const Wall& wall, const WallCandidate& wc) {
+            return wc.nElements >= 0
+                       ? wall.touchesAmong(p, wc.particle, elements + wc.firstElement,
+                                           static_cast<std::size_t>(wc.nElements), touch)
+                       : wall.touchesOf(p, wc.particle, touch);
+        };
 #pragma omp for schedule(static)
         for (std::size_t r = 0; r < nRows; ++r)
             for (std::uint32_t c = rows[r]; c < rows[r + 1]; ++c) {
@@ -145,7 +153,7 @@ void Simulation::wallContacts() {
                 if (!flatTouchesInLanes(p, i)) {
                     // spheres (the closed form) and two-exponent shapes gain nothing by a
                     // batch; none of their own loads is queued, so theirs keep their order
-                    nt = wall.touchesOf(p, i, touch);
+                    nt = touchesOf(wall, wc);
                 } else {
                     const int nf = wall.flatFacesOf(p, i, faces);
                     if (nf > 0) {
@@ -155,7 +163,7 @@ void Simulation::wallContacts() {
                     }
                     if (nf < 0) { // another wall kind: after the loads queued before it
                         flush();
-                        nt = wall.touchesOf(p, i, touch);
+                        nt = touchesOf(wall, wc);
                     } // nf = 0: loads nothing, needs no place in the order
                 }
                 settle(wc, touch, nt);

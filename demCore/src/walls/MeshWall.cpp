@@ -26,9 +26,38 @@ void MeshWall::moved(double t) {
 
 int MeshWall::touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out,
                         double margin) const {
+    return touches(p, i, out, margin, nullptr, 0);
+}
+
+int MeshWall::touchesAmong(const ParticleStore& p, std::size_t i, const std::int32_t* first,
+                           std::size_t n, WallTouch* out) const {
+    if (n == 0) return 0;
+    return touches(p, i, out, 0.0, first, n);
+}
+
+int MeshWall::candidateElements(const ParticleStore& p, std::size_t i, double margin,
+                                std::vector<std::int32_t>& elements) const {
+    // the triangles within reach, and from them whether any touch is within the margin: the
+    // same test as touchesOf with this margin, which looks at no other triangle
+    thread_local std::vector<std::int32_t> near;
+    const Vec3 c = referenceCentre(p, i);
+    const double reach = p.radius[i] + margin;
+    mesh_.trianglesNear(c, reach, near);
+    if (near.empty()) return 0;
+    MeshPoint q[kMaxTouches];
+    const int n = mesh_.nearestPointsAmong(c, reach, near.data(), near.size(), q, kMaxTouches);
+    bool any = false;
+    for (int k = 0; k < n; ++k)
+        any = any || p.radius[i] - q[k].distance > -margin;
+    if (!any) return 0;
+    elements.insert(elements.end(), near.begin(), near.end());
+    return 1;
+}
+
+int MeshWall::touches(const ParticleStore& p, std::size_t i, WallTouch* out, double margin,
+                      const std::int32_t* among, std::size_t nAmong) const {
     const double r = p.radius[i];
-    // the particle's centre in the mesh's reference frame
-    const Vec3 c = motion_.origin + rotation_.transpose() * (p.x[i] - centre_);
+    const Vec3 c = referenceCentre(p, i);
     if (!p.isSphere(i) && !(margin > 0.0)) {
         // the true shape (a candidate search judges it by its bounding sphere, below)
         ContactBody body;
@@ -37,7 +66,7 @@ int MeshWall::touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out,
         body.shape = &p.shapes[static_cast<std::size_t>(p.shape[i])].geometry;
         body.radius = r;
         MeshShapeTouch touch[kMaxTouches];
-        int n = shapeMeshContacts(mesh_, body, touch, kMaxTouches);
+        int n = shapeMeshContacts(mesh_, body, touch, kMaxTouches, among, nAmong);
         // faces of a shallow concave fold are one surface: the deepest touch of them only (the
         // touches come deepest first)
         const auto nT = static_cast<std::int32_t>(mesh_.nTriangles());
@@ -61,7 +90,8 @@ int MeshWall::touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out,
         return n;
     }
     MeshPoint near[kMaxTouches];
-    const int n = mesh_.nearestPoints(c, r + margin, near, kMaxTouches);
+    const int n = among ? mesh_.nearestPointsAmong(c, r + margin, among, nAmong, near, kMaxTouches)
+                        : mesh_.nearestPoints(c, r + margin, near, kMaxTouches);
     int m = 0;
     for (int k = 0; k < n; ++k) {
         const MeshPoint& q = near[k];

@@ -28,6 +28,12 @@ class MeshWall final : public Wall {
     /// a candidate search (margin > 0), which judges them by their bounding sphere.
     int touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out,
                   double margin) const override;
+    /// The triangles within the margin, in the reference frame: a rigid motion (a turning
+    /// mill) changes where the particle is in that frame, not which triangles are near.
+    int candidateElements(const ParticleStore& p, std::size_t i, double margin,
+                          std::vector<std::int32_t>& elements) const override;
+    int touchesAmong(const ParticleStore& p, std::size_t i, const std::int32_t* first,
+                     std::size_t n, WallTouch* out) const override;
 
     const TriangleMesh& mesh() const { return mesh_; }
     /// Where a point of the reference geometry is now.
@@ -37,6 +43,13 @@ class MeshWall final : public Wall {
 
   private:
     void moved(double t) override;
+    /// The particle's centre in the reference frame.
+    Vec3 referenceCentre(const ParticleStore& p, std::size_t i) const {
+        return motion_.origin + rotation_.transpose() * (p.x[i] - centre_);
+    }
+    /// touchesOf, among the triangles [among, among + nAmong) or (among null) the whole mesh.
+    int touches(const ParticleStore& p, std::size_t i, WallTouch* out, double margin,
+                const std::int32_t* among, std::size_t nAmong) const;
     TriangleMesh mesh_;
     Mat3 rotation_ = Mat3::Identity(); ///< of the reference geometry, now
     Vec3 centre_ = Vec3::Zero();       ///< where the motion's origin is now

@@ -83,6 +83,23 @@ class Wall {
     virtual int touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out,
                           double margin = 0.0) const = 0;
 
+    /// Walls with many elements (triangle meshes) find a candidate's touches among a short list
+    /// of elements kept with it, instead of searching the whole wall every step. At the
+    /// candidate search: appends to `elements` (ascending) those within `margin` of particle i
+    /// (every body judged by its bounding sphere) and returns 1 if i is a candidate (as
+    /// touchesOf(p, i, ..., margin) > 0 would say), 0 if not; -1: the wall keeps no such list.
+    virtual int candidateElements(const ParticleStore& /*p*/, std::size_t /*i*/, double /*margin*/,
+                                  std::vector<std::int32_t>& /*elements*/) const {
+        return -1;
+    }
+    /// touchesOf(p, i, out) looking only at the elements [first, first + n) that
+    /// candidateElements listed: the same touches, bit for bit, while the particle and the
+    /// surface have moved apart by less than that margin since.
+    virtual int touchesAmong(const ParticleStore& p, std::size_t i, const std::int32_t* /*first*/,
+                             std::size_t /*n*/, WallTouch* out) const {
+        return touchesOf(p, i, out);
+    }
+
     /// For walls made of flat faces alone (planes, boxes): writes the faces particle i can
     /// touch now into out[0..n) (n <= kMaxTouches), after the tests that need no support point,
     /// and returns n; its touches are then flatTouches (FlatTouchBatch.hpp) of those faces,

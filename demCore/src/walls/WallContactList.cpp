@@ -1,24 +1,73 @@
 #include "walls/WallContactList.hpp"
 
 #include <algorithm>
+#include <omp.h>
 #include <tuple>
 
 namespace dem {
 
-void WallContactList::build(const ParticleStore& p, const Walls& walls, double skin) {
+void WallContactList::build(const ParticleStore& p, const Walls& walls, double skin,
+                            int nThreads) {
     std::vector<SavedWallContact> old = saveContacts();
     skin_ = skin;
     anyMoving_ =
         std::any_of(walls.begin(), walls.end(), [](const auto& w) { return w->shapeMoves(); });
-    search(p, walls, false);
+    searchAll(p, walls, nThreads);
     restoreContacts(std::move(old));
 }
 
 void WallContactList::refreshMoving(const ParticleStore& p, const Walls& walls) {
-    if (anyMoving_) search(p, walls, true);
+    if (anyMoving_) searchMoving(p, walls);
 }
 
-void WallContactList::search(const ParticleStore& p, const Walls& walls, bool movingOnly) {
+void WallContactList::searchAll(const ParticleStore& p, const Walls& walls, int nThreads) {
+    // Each thread searches one contiguous range of particles into its own lists; joined in
+    // thread order they are the serial search's lists, whatever the number of threads.
+    const std::size_t n = p.size();
+    const int nt = std::max(1, std::min<int>(nThreads, static_cast<int>(n / 256) + 1));
+    std::vector<std::vector<WallCandidate>> partCand(static_cast<std::size_t>(nt));
+    std::vector<std::vector<std::int32_t>> partElem(static_cast<std::size_t>(nt));
+#pragma omp parallel num_threads(nt)
+    {
+        const auto t = static_cast<std::size_t>(omp_get_thread_num());
+        const std::size_t i0 = n * t / static_cast<std::size_t>(nt);
+        const std::size_t i1 = n * (t + 1) / static_cast<std::size_t>(nt);
+        std::vector<WallCandidate>& out = partCand[t];
+        std::vector<std::int32_t>& elems = partElem[t];
+        WallTouch touch[Wall::kMaxTouches];
+        for (std::size_t i = i0; i < i1; ++i)
+            for (std::size_t w = 0; w < walls.size(); ++w) {
+                const Wall& wall = *walls[w];
+                const double margin = skin_;
+                const std::size_t first = elems.size();
+                const int listed = wall.candidateElements(p, i, margin, elems);
+                if (listed == 0 || (listed < 0 && wall.touchesOf(p, i, touch, margin) == 0))
+                    continue;
+                WallCandidate nc;
+                nc.id = p.id[i];
+                nc.particle = static_cast<std::uint32_t>(i);
+                nc.wall = static_cast<std::int32_t>(w);
+                if (listed > 0) {
+                    nc.firstElement = static_cast<std::uint32_t>(first);
+                    nc.nElements = static_cast<std::int32_t>(elems.size() - first);
+                }
+                out.push_back(nc);
+            }
+    }
+    cand_.clear();
+    elements_.clear();
+    for (std::size_t t = 0; t < partCand.size(); ++t) {
+        const auto shift = static_cast<std::uint32_t>(elements_.size());
+        for (WallCandidate& c : partCand[t]) {
+            if (c.nElements >= 0) c.firstElement += shift;
+            cand_.push_back(c);
+        }
+        elements_.insert(elements_.end(), partElem[t].begin(), partElem[t].end());
+    }
+    indexRows();
+}
+
+void WallContactList::searchMoving(const ParticleStore& p, const Walls& walls) {
     scratch_.clear();
     std::size_t c = 0; // cursor into the old candidates, which are in (particle, wall) order
     WallTouch touch[Wall::kMaxTouches];
@@ -26,28 +75,30 @@ void WallContactList::search(const ParticleStore& p, const Walls& walls, bool mo
         for (std::size_t w = 0; w < walls.size(); ++w) {
             const auto wi = static_cast<std::int32_t>(w);
             const WallCandidate* old = nullptr;
-            if (movingOnly) {
-                while (c < cand_.size() &&
-                       std::tie(cand_[c].particle, cand_[c].wall) < std::tie(i, wi))
-                    ++c;
-                if (c < cand_.size() && cand_[c].particle == i && cand_[c].wall == wi)
-                    old = &cand_[c];
-                if (!walls[w]->shapeMoves()) {
-                    if (old) scratch_.push_back(*old);
-                    continue;
-                }
+            while (c < cand_.size() &&
+                   std::tie(cand_[c].particle, cand_[c].wall) < std::tie(i, wi))
+                ++c;
+            if (c < cand_.size() && cand_[c].particle == i && cand_[c].wall == wi)
+                old = &cand_[c];
+            if (!walls[w]->shapeMoves()) {
+                if (old) scratch_.push_back(*old); // its element list stays where it is
+                continue;
             }
-            // a moving shape is searched every step, so only its contacts are candidates
-            const double margin = movingOnly ? 0.0 : skin_;
-            if (walls[w]->touchesOf(p, i, touch, margin) == 0) continue;
+            if (walls[w]->touchesOf(p, i, touch, 0.0) == 0) continue;
             WallCandidate nc;
             if (old) nc = *old;
             nc.id = p.id[i];
             nc.particle = static_cast<std::uint32_t>(i);
             nc.wall = wi;
+            nc.firstElement = 0;
+            nc.nElements = -1;
             scratch_.push_back(nc);
         }
     cand_.swap(scratch_);
+    indexRows();
+}
+
+void WallContactList::indexRows() {
     rowStart_.clear();
     for (std::size_t k = 0; k < cand_.size(); ++k)
         if (k == 0 || cand_[k].particle != cand_[k - 1].particle)

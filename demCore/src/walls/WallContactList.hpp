@@ -32,6 +32,11 @@ struct WallCandidate {
     std::uint32_t particle = 0; ///< its index now
     std::int32_t wall = 0;
     std::array<WallTouchHistory, Wall::kMaxTouches> touch; ///< at most kMaxTouches per wall
+    /// The wall's elements its touches can come from until the next build
+    /// (Wall::candidateElements): WallContactList::elements()[firstElement ..
+    /// firstElement + nElements); nElements -1: the wall keeps no list (touchesOf).
+    std::uint32_t firstElement = 0;
+    std::int32_t nElements = -1;
 };
 
 /// A wall contact's history by id, for restarts.
@@ -47,8 +52,9 @@ class WallContactList {
     using Walls = std::vector<std::unique_ptr<Wall>>;
 
     /// Finds the candidates at the current positions (call with every neighbour rebuild): gap
-    /// below `skin`. Keeps the history of touches that carried state, by id.
-    void build(const ParticleStore& p, const Walls& walls, double skin);
+    /// below `skin`. Keeps the history of touches that carried state, by id. Parallel over the
+    /// particles on nThreads; the list is the same for any number of threads.
+    void build(const ParticleStore& p, const Walls& walls, double skin, int nThreads = 1);
     /// Re-finds the candidates of walls whose shape moves (each step, before the contacts; the
     /// particle order must not have changed since build). Cheap no-op when no wall moves.
     void refreshMoving(const ParticleStore& p, const Walls& walls);
@@ -58,6 +64,8 @@ class WallContactList {
     const std::vector<std::uint32_t>& rows() const { return rowStart_; }
     std::vector<WallCandidate>& candidates() { return cand_; }
     const std::vector<WallCandidate>& candidates() const { return cand_; }
+    /// The element lists of the candidates (WallCandidate::firstElement).
+    const std::vector<std::int32_t>& elements() const { return elements_; }
 
     /// Touches that carry state, by particle id (restarts, and across rebuilds).
     std::vector<SavedWallContact> saveContacts() const;
@@ -65,12 +73,16 @@ class WallContactList {
     void restoreContacts(std::vector<SavedWallContact> saved);
 
   private:
-    /// Re-forms the candidate set in (particle, wall) order. movingOnly: the candidates of walls
-    /// with a fixed shape stay as they are, moving walls are searched with margin 0 and keep the
-    /// history of the same (particle, wall).
-    void search(const ParticleStore& p, const Walls& walls, bool movingOnly);
+    /// Forms the candidate set afresh in (particle, wall) order, with the element lists.
+    void searchAll(const ParticleStore& p, const Walls& walls, int nThreads);
+    /// Re-forms it for walls whose shape moves: the candidates of walls with a fixed shape stay
+    /// as they are, moving walls are searched with margin 0 and keep the history of the same
+    /// (particle, wall).
+    void searchMoving(const ParticleStore& p, const Walls& walls);
+    void indexRows();
 
     std::vector<WallCandidate> cand_, scratch_;
+    std::vector<std::int32_t> elements_;
     std::vector<std::uint32_t> rowStart_;
     double skin_ = 0.0;
     bool anyMoving_ = false;
