@@ -158,6 +158,7 @@ TriangleMesh::TriangleMesh(const std::vector<Triangle>& soup) {
     for (std::size_t v = 0; v < vertex_.size(); ++v)
         flatVertex_[v] = flatVertex_[v] && hasEdge[v];
     buildGrid();
+    buildFrames();
 }
 
 void TriangleMesh::buildGrid() {
@@ -366,6 +367,11 @@ void TriangleMesh::trianglesNearAmong(const Vec3& c, double reach, const std::in
         const TriangleNearest q = nearestOnTriangle(c, vertex_[v[0]], vertex_[v[1]], vertex_[v[2]]);
         if ((c - q.p).squaredNorm() < reach2) out.push_back(among[k]);
     }
+}
+
+double TriangleMesh::distanceTo(std::int32_t t, const Vec3& c) const {
+    const auto& v = tri_[static_cast<std::size_t>(t)];
+    return (c - nearestOnTriangle(c, vertex_[v[0]], vertex_[v[1]], vertex_[v[2]]).p).norm();
 }
 
 bool TriangleMesh::shallowFold(std::int32_t a, std::int32_t b, const Vec3& c) const {

@@ -135,12 +135,13 @@ void Simulation::wallContacts() {
         };
         WallTouch touch[Wall::kMaxTouches];
         FlatFace faces[Wall::kMaxTouches];
-        const std::int32_t* elements = wallList_.elements().data();
+        const NearElement* elements = wallList_.elements().data();
         // a wall's touches: among the candidate's short list of elements where it keeps one
         auto touchesOf = [&](const Wall& wall, const WallCandidate& wc) {
             return wc.nElements >= 0
                        ? wall.touchesAmong(p, wc.particle, elements + wc.firstElement,
-                                           static_cast<std::size_t>(wc.nElements), touch)
+                                           static_cast<std::size_t>(wc.nElements), wc.seenAt,
+                                           touch)
                        : wall.touchesOf(p, wc.particle, touch);
         };
 #pragma omp for schedule(static)

@@ -29,14 +29,24 @@ int MeshWall::touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out,
     return touches(p, i, out, margin, nullptr, 0);
 }
 
-int MeshWall::touchesAmong(const ParticleStore& p, std::size_t i, const std::int32_t* first,
-                           std::size_t n, WallTouch* out) const {
+int MeshWall::touchesAmong(const ParticleStore& p, std::size_t i, const NearElement* first,
+                           std::size_t n, const Vec3& seenAt, WallTouch* out) const {
     if (n == 0) return 0;
-    return touches(p, i, out, 0.0, first, n);
+    // By the triangle inequality a triangle within r of the centre now was within r + moved of
+    // it at the search; the slack covers the round-off of the distances, and the exact search
+    // below decides among what is left.
+    const Vec3 c = referenceCentre(p, i);
+    const double reach = (p.radius[i] + (c - seenAt).norm()) * (1.0 + 1e-7);
+    thread_local std::vector<std::int32_t> near;
+    near.clear();
+    for (std::size_t k = 0; k < n; ++k)
+        if (first[k].distance < reach) near.push_back(first[k].element);
+    if (near.empty()) return 0;
+    return touches(p, i, out, 0.0, near.data(), near.size());
 }
 
 int MeshWall::candidateElements(const ParticleStore& p, std::size_t i, double margin,
-                                std::vector<std::int32_t>& elements) const {
+                                std::vector<NearElement>& list, Vec3& seenAt) const {
     // the triangles within reach, and from them whether any touch is within the margin: the
     // same test as touchesOf with this margin, which looks at no other triangle
     thread_local std::vector<std::int32_t> near;
@@ -50,7 +60,13 @@ int MeshWall::candidateElements(const ParticleStore& p, std::size_t i, double ma
     for (int k = 0; k < n; ++k)
         any = any || p.radius[i] - q[k].distance > -margin;
     if (!any) return 0;
-    elements.insert(elements.end(), near.begin(), near.end());
+    for (const std::int32_t t : near) {
+        const double d = mesh_.distanceTo(t, c);
+        float f = static_cast<float>(d);
+        if (static_cast<double>(f) > d) f = std::nextafter(f, 0.0f);
+        list.push_back({t, f});
+    }
+    seenAt = c;
     return 1;
 }
 

@@ -31,9 +31,11 @@ class MeshWall final : public Wall {
     /// The triangles within the margin, in the reference frame: a rigid motion (a turning
     /// mill) changes where the particle is in that frame, not which triangles are near.
     int candidateElements(const ParticleStore& p, std::size_t i, double margin,
-                          std::vector<std::int32_t>& elements) const override;
-    int touchesAmong(const ParticleStore& p, std::size_t i, const std::int32_t* first,
-                     std::size_t n, WallTouch* out) const override;
+                          std::vector<NearElement>& near, Vec3& seenAt) const override;
+    /// A triangle farther from where the particle was than it has moved since, plus its radius,
+    /// is out of reach: most candidates' lists shrink to nothing without a distance computed.
+    int touchesAmong(const ParticleStore& p, std::size_t i, const NearElement* first,
+                     std::size_t n, const Vec3& seenAt, WallTouch* out) const override;
 
     const TriangleMesh& mesh() const { return mesh_; }
     /// Where a point of the reference geometry is now.

@@ -26,6 +26,13 @@ struct WallTouch {
     std::int32_t facet = -1;
 };
 
+/// An element near a candidate particle, and how far it was from the particle's centre when
+/// the candidates were found (rounded down: never more than the true distance).
+struct NearElement {
+    std::int32_t element = 0;
+    float distance = 0.0f;
+};
+
 /// A flat face of a wall: the plane through `origin` with the unit `normal` (into the particles)
 /// and which element of the wall it is.
 struct FlatFace {
@@ -85,18 +92,19 @@ class Wall {
 
     /// Walls with many elements (triangle meshes) find a candidate's touches among a short list
     /// of elements kept with it, instead of searching the whole wall every step. At the
-    /// candidate search: appends to `elements` (ascending) those within `margin` of particle i
-    /// (every body judged by its bounding sphere) and returns 1 if i is a candidate (as
+    /// candidate search: appends to `near` (ascending) the elements within `margin` of particle
+    /// i (every body judged by its bounding sphere) with their distances, sets `seenAt` to where
+    /// the particle's centre is in the wall's own frame, and returns 1 if i is a candidate (as
     /// touchesOf(p, i, ..., margin) > 0 would say), 0 if not; -1: the wall keeps no such list.
     virtual int candidateElements(const ParticleStore& /*p*/, std::size_t /*i*/, double /*margin*/,
-                                  std::vector<std::int32_t>& /*elements*/) const {
+                                  std::vector<NearElement>& /*near*/, Vec3& /*seenAt*/) const {
         return -1;
     }
     /// touchesOf(p, i, out) looking only at the elements [first, first + n) that
-    /// candidateElements listed: the same touches, bit for bit, while the particle and the
-    /// surface have moved apart by less than that margin since.
-    virtual int touchesAmong(const ParticleStore& p, std::size_t i, const std::int32_t* /*first*/,
-                             std::size_t /*n*/, WallTouch* out) const {
+    /// candidateElements listed when the particle was at seenAt: the same touches, bit for bit,
+    /// while the particle and the surface have moved apart by less than that margin since.
+    virtual int touchesAmong(const ParticleStore& p, std::size_t i, const NearElement* /*first*/,
+                             std::size_t /*n*/, const Vec3& /*seenAt*/, WallTouch* out) const {
         return touchesOf(p, i, out);
     }
 

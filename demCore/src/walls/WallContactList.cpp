@@ -26,21 +26,22 @@ void WallContactList::searchAll(const ParticleStore& p, const Walls& walls, int 
     const std::size_t n = p.size();
     const int nt = std::max(1, std::min<int>(nThreads, static_cast<int>(n / 256) + 1));
     std::vector<std::vector<WallCandidate>> partCand(static_cast<std::size_t>(nt));
-    std::vector<std::vector<std::int32_t>> partElem(static_cast<std::size_t>(nt));
+    std::vector<std::vector<NearElement>> partElem(static_cast<std::size_t>(nt));
 #pragma omp parallel num_threads(nt)
     {
         const auto t = static_cast<std::size_t>(omp_get_thread_num());
         const std::size_t i0 = n * t / static_cast<std::size_t>(nt);
         const std::size_t i1 = n * (t + 1) / static_cast<std::size_t>(nt);
         std::vector<WallCandidate>& out = partCand[t];
-        std::vector<std::int32_t>& elems = partElem[t];
+        std::vector<NearElement>& elems = partElem[t];
         WallTouch touch[Wall::kMaxTouches];
         for (std::size_t i = i0; i < i1; ++i)
             for (std::size_t w = 0; w < walls.size(); ++w) {
                 const Wall& wall = *walls[w];
                 const double margin = skin_;
                 const std::size_t first = elems.size();
-                const int listed = wall.candidateElements(p, i, margin, elems);
+                Vec3 seenAt = Vec3::Zero();
+                const int listed = wall.candidateElements(p, i, margin, elems, seenAt);
                 if (listed == 0 || (listed < 0 && wall.touchesOf(p, i, touch, margin) == 0))
                     continue;
                 WallCandidate nc;
@@ -50,6 +51,7 @@ void WallContactList::searchAll(const ParticleStore& p, const Walls& walls, int 
                 if (listed > 0) {
                     nc.firstElement = static_cast<std::uint32_t>(first);
                     nc.nElements = static_cast<std::int32_t>(elems.size() - first);
+                    nc.seenAt = seenAt;
                 }
                 out.push_back(nc);
             }

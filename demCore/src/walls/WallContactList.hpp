@@ -37,6 +37,7 @@ struct WallCandidate {
     /// firstElement + nElements); nElements -1: the wall keeps no list (touchesOf).
     std::uint32_t firstElement = 0;
     std::int32_t nElements = -1;
+    Vec3 seenAt = Vec3::Zero(); ///< where the list was found (the wall's frame)
 };
 
 /// A wall contact's history by id, for restarts.
@@ -65,7 +66,7 @@ class WallContactList {
     std::vector<WallCandidate>& candidates() { return cand_; }
     const std::vector<WallCandidate>& candidates() const { return cand_; }
     /// The element lists of the candidates (WallCandidate::firstElement).
-    const std::vector<std::int32_t>& elements() const { return elements_; }
+    const std::vector<NearElement>& elements() const { return elements_; }
 
     /// Touches that carry state, by particle id (restarts, and across rebuilds).
     std::vector<SavedWallContact> saveContacts() const;
@@ -82,7 +83,7 @@ class WallContactList {
     void indexRows();
 
     std::vector<WallCandidate> cand_, scratch_;
-    std::vector<std::int32_t> elements_;
+    std::vector<NearElement> elements_;
     std::vector<std::uint32_t> rowStart_;
     double skin_ = 0.0;
     bool anyMoving_ = false;
