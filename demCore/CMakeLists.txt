@@ -12,7 +12,6 @@ set_target_properties(demCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # keep their operations exception-free on every lane (contact/SupportLanes.hpp)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/contact/SupportLanes.cpp
                             ${CMAKE_CURRENT_SOURCE_DIR}/src/particles/RotationLanes.cpp
-                            ${CMAKE_CURRENT_SOURCE_DIR}/src/mesh/TriangleReach.cpp
                             PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 
 add_executable(demRun src/app/demRun.cpp)

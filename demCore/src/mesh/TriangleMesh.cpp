@@ -158,7 +158,6 @@ TriangleMesh::TriangleMesh(const std::vector<Triangle>& soup) {
     for (std::size_t v = 0; v < vertex_.size(); ++v)
         flatVertex_[v] = flatVertex_[v] && hasEdge[v];
     buildGrid();
-    buildFrames();
 }
 
 void TriangleMesh::buildGrid() {

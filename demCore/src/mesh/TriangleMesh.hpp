@@ -87,14 +87,6 @@ class TriangleMesh {
     /// Distance from c to triangle t.
     double distanceTo(std::int32_t t, const Vec3& c) const;
 
-    /// A quick, conservative first look for the two queries above: writes into out the
-    /// triangles of among[0..nAmong) that may lie within reach of c - every one that does, and
-    /// at most a few more within round-off of it - in their order, and returns how many.
-    /// Branch-free in vector lanes (mesh/TriangleReach.cpp): most triangles of a candidate's
-    /// list are out of reach at any one step.
-    std::size_t maybeWithinReach(const Vec3& c, double reach, const std::int32_t* among,
-                                 std::size_t nAmong, std::int32_t* out) const;
-
     /// trianglesNear among the triangles among[0..nAmong) (ascending), as nearestPointsAmong.
     void trianglesNearAmong(const Vec3& c, double reach, const std::int32_t* among,
                             std::size_t nAmong, std::vector<std::int32_t>& out) const;
@@ -144,7 +136,6 @@ class TriangleMesh {
     /// Is the nearest point p of feature f a local minimum seen from c?
     bool inNormalCone(std::int32_t feature, const Vec3& p, const Vec3& c) const;
     void buildGrid();
-    void buildFrames();
     /// The triangles in the grid cells the box [c - reach, c + reach] covers, each once, in
     /// triangle order (a superset of those within reach).
     void gather(const Vec3& c, double reach, std::vector<std::int32_t>& cand) const;
@@ -167,9 +158,6 @@ class TriangleMesh {
     std::array<int, 3> dims_{1, 1, 1};
     std::vector<std::uint32_t> cellStart_;
     std::vector<std::int32_t> cellTri_;
-    /// each triangle as a corner, two edges from it, its normal and their products, field by
-    /// field (mesh/TriangleReach.cpp)
-    std::vector<double> frame_;
 };
 
 } // namespace dem
