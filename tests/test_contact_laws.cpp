@@ -2,10 +2,17 @@
 // Contact laws against analytical solutions and published benchmarks (Chung & Ooi 2011).
 #include "TestSupport.hpp"
 
+#include "contact/ContactBatch.hpp"
 #include "contact/Restitution.hpp"
+#include "contact/TangentialSpring.hpp"
+#include "core/Error.hpp"
+#include "io/Dict.hpp"
+#include "laws/CommonContactParams.hpp"
 #include "walls/PrimitiveWalls.hpp"
 
 #include <gtest/gtest.h>
+
+#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 
@@ -231,4 +238,84 @@ TEST(PairForces, NewtonsThirdLawAndMomentum) {
     const auto [P1, L1] = momentum();
     EXPECT_LT((P1 - P0).norm(), 1e-12 * (1 + P0.norm()));
     EXPECT_LT((L1 - L0).norm(), 1e-10 * (1 + L0.norm()));
+}
+
+// The two tangential caps, against the force written out by hand. A contact whose spring alone
+// is below mu Fn but whose spring plus dashpot is above it slides under the default cap (|Ft| =
+// mu Fn, along spring + dashpot) and sticks under LIGGGHTS' (Ft = spring + dashpot, above mu
+// Fn); one whose spring alone is above mu Fn slides under both, and LIGGGHTS' then puts the
+// force along the spring, without the dashpot. The batched lanes give the scalar step's force
+// and spring in every case.
+TEST(TangentialCap, SpringOnlyCapsTheSpringAndAddsTheDashpotWhileSticking) {
+    const double kt = 1e4, ct = 0.5, dt = 1e-5, fnLimit = 1.0;
+    ContactGeometry g;
+    g.normal = Vec3::UnitZ();
+    g.overlap = 1e-5;
+    g.vRel = Vec3(2.0, 0.0, 0.0); // tangential slip, along x
+    auto step = [&](const Vec3& xi0, bool springOnly, Vec3& xi) {
+        ContactHistory h;
+        h.tangentialSpring = xi0;
+        ContactForce f;
+        f.normalForce = 2.0;
+        tangentialSpringStep(g, kt, ct, fnLimit, dt, h, f, springOnly);
+        xi = h.tangentialSpring;
+        // the lanes' version of the same step, from the same spring
+        SphereContactBatch b;
+        b.n = 1;
+        b.nx[0] = 0, b.ny[0] = 0, b.nz[0] = 1;
+        b.vx[0] = g.vRel.x(), b.vy[0] = g.vRel.y(), b.vz[0] = g.vRel.z();
+        b.sx[0] = xi0.x(), b.sy[0] = xi0.y(), b.sz[0] = xi0.z();
+        // spring kn*overlap chosen so that the lane's Fn is 2 (no normal dashpot: vn = 0)
+        springDashpotLane(b, 0, 2.0, 0.0, 0.0, kt, ct, 0.5 * fnLimit, dt, springOnly);
+        EXPECT_NEAR(b.fx[0], f.force.x(), 1e-14) << springOnly;
+        EXPECT_NEAR(b.fy[0], f.force.y(), 1e-14) << springOnly;
+        EXPECT_NEAR(b.sx[0], xi.x(), 1e-18) << springOnly;
+        EXPECT_NEAR(b.sy[0], xi.y(), 1e-18) << springOnly;
+        return f;
+    };
+    // after the step xi = (0.8, 0.2) 1e-4 m: spring (-0.8, -0.2) N (0.82 N), dashpot (-1, 0) N
+    const Vec3 small(0.6e-4, 0.2e-4, 0.0);
+    Vec3 xi;
+    ContactForce total = step(small, false, xi);
+    const Vec3 spring = -kt * (small + g.vRel * dt), damp = -ct * g.vRel;
+    ASSERT_LT(spring.norm(), fnLimit);
+    ASSERT_GT((spring + damp).norm(), fnLimit);
+    EXPECT_TRUE(total.sliding);
+    EXPECT_NEAR(total.force.norm(), fnLimit, 1e-12);
+    EXPECT_LT((total.force - (spring + damp).normalized() * fnLimit).norm(), 1e-12);
+    ContactForce liggghts = step(small, true, xi);
+    EXPECT_FALSE(liggghts.sliding);
+    EXPECT_LT((liggghts.force - (spring + damp)).norm(), 1e-12);
+    EXPECT_GT(liggghts.force.norm(), 1.2 * fnLimit) << "sticking: the dashpot comes on top";
+    EXPECT_LT((xi - (small + g.vRel * dt)).norm(), 1e-18) << "the spring is not reset";
+    // a spring beyond the limit on its own: both slide; LIGGGHTS' force lies along the spring
+    const Vec3 big(3e-4, 1e-4, 0.0);
+    const Vec3 bigSpring = -kt * (big + g.vRel * dt);
+    ASSERT_GT(bigSpring.norm(), fnLimit);
+    ContactForce a = step(big, false, xi), b = step(big, true, xi);
+    EXPECT_TRUE(a.sliding);
+    EXPECT_TRUE(b.sliding);
+    EXPECT_NEAR(b.force.norm(), fnLimit, 1e-12);
+    EXPECT_LT((b.force - bigSpring.normalized() * fnLimit).norm(), 1e-12);
+    EXPECT_LT((xi + b.force / kt).norm(), 1e-18) << "the spring carries the capped force";
+    EXPECT_GT((a.force - b.force).norm(), 0.05) << "the default caps spring + dashpot instead";
+}
+
+// The case-file key: total (the default) or springOnly, anything else named in the error.
+TEST(TangentialCap, CaseKeyChoosesTheCap) {
+    const std::string base = "restitution: 0.5\nstiffness: 1e4\n";
+    auto read = [&](const std::string& extra) {
+        return readCommonContactParams(
+            Dict(YAML::Load(base + extra), "dem.yaml", "interactions[0]"));
+    };
+    EXPECT_FALSE(read("").capSpringOnly);
+    EXPECT_FALSE(read("tangentialCap: total\n").capSpringOnly);
+    EXPECT_TRUE(read("tangentialCap: springOnly\n").capSpringOnly);
+    try {
+        read("tangentialCap: liggghts\n");
+        FAIL() << "an unknown cap must be refused";
+    } catch (const CaseError& e) {
+        EXPECT_NE(std::string(e.what()).find("tangentialCap"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("springOnly"), std::string::npos) << e.what();
+    }
 }

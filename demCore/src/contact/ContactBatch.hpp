@@ -50,10 +50,11 @@ struct SphereContactBatch {
 /// branches, so the compiler can run lanes side by side. Returns the normal force.
 ///   spring: the normal spring force (kn * overlap for the linear law); cn: the normal dashpot
 ///   coefficient; elastic: the normal spring's energy; kt, ct: tangential stiffness and damping;
-///   mu: friction coefficient.
+///   mu: friction coefficient; capSpringOnly: the Coulomb limit caps the spring part alone
+///   (LIGGGHTS' compatibility setting, CommonContactParams).
 DEM_ALWAYS_INLINE double springDashpotLane(SphereContactBatch& b, unsigned c, double spring,
                                            double cn, double elastic, double kt, double ct,
-                                           double mu, double dt) {
+                                           double mu, double dt, bool capSpringOnly = false) {
     const double nx = b.nx[c], ny = b.ny[c], nz = b.nz[c];
     const double vn = b.vx[c] * nx + b.vy[c] * ny + b.vz[c] * nz; // < 0 while approaching
     const double fn0 = spring - cn * vn;
@@ -79,16 +80,19 @@ DEM_ALWAYS_INLINE double springDashpotLane(SphereContactBatch& b, unsigned c, do
     sz = sz * scale + tvz * dt;
 
     const double ftx = -kt * sx - ct * tvx, fty = -kt * sy - ct * tvy, ftz = -kt * sz - ct * tvz;
-    const double trialSq = ftx * ftx + fty * fty + ftz * ftz;
+    // the part the limit caps: all of it, or (LIGGGHTS) the spring alone
+    const double cx = capSpringOnly ? -kt * sx : ftx, cy = capSpringOnly ? -kt * sy : fty,
+                 cz = capSpringOnly ? -kt * sz : ftz;
+    const double trialSq = cx * cx + cy * cy + cz * cz;
     const double limit = mu * fn;
     const bool slide = quietGreater(trialSq, limit * limit);
     // sliding: onto the Coulomb cone, and the spring alone carries that force
     const double cap0 = limit / std::sqrt(slide ? trialSq : 1.0);
-    const double cap = slide ? cap0 : 1.0;
     const bool stiff = quietGreater(kt, 0.0);
     const double toSpring0 = -1.0 / (stiff ? kt : 1.0);
     const double toSpring = stiff ? toSpring0 : 0.0;
-    const double Fx = ftx * cap, Fy = fty * cap, Fz = ftz * cap;
+    const double Fx = slide ? cx * cap0 : ftx, Fy = slide ? cy * cap0 : fty,
+                 Fz = slide ? cz * cap0 : ftz;
     sx = slide ? Fx * toSpring : sx;
     sy = slide ? Fy * toSpring : sy;
     sz = slide ? Fz * toSpring : sz;

@@ -26,6 +26,10 @@ struct CommonContactParams {
     double restitution = 0.5;     ///< normal coefficient of restitution, (0, 1]
     double friction = 0.5;        ///< Coulomb sliding friction mu
     double rollingFriction = 0.0; ///< constant-torque rolling resistance mu_r (0: off)
+    /// Which tangential force the Coulomb limit caps: false (Cleary, the default) the spring and
+    /// dashpot together, so |Ft| <= mu Fn always; true (LIGGGHTS' history model, a compatibility
+    /// setting) the spring alone, with the dashpot added while the contact sticks.
+    bool capSpringOnly = false;
 };
 
 class ContactLaw {

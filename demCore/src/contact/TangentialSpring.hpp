@@ -12,11 +12,12 @@
 namespace dem {
 
 /// Updates h.tangentialSpring for this step and adds the tangential force to f.
-///   kt: spring stiffness now; ct: dashpot coefficient; fnLimit: mu * Fn.
+///   kt: spring stiffness now; ct: dashpot coefficient; fnLimit: mu * Fn; capSpringOnly: the
+///   limit caps the spring part alone (LIGGGHTS), not spring and dashpot together.
 /// Spring energy 1/2 kt |xi|^2 is added to f.elasticEnergy.
 DEM_ALWAYS_INLINE void tangentialSpringStep(const ContactGeometry& g, double kt, double ct,
                                             double fnLimit, double dt, ContactHistory& h,
-                                            ContactForce& f) {
+                                            ContactForce& f, bool capSpringOnly = false) {
     const Vec3& n = g.normal;
     const Vec3 vt = g.vRel - g.vRel.dot(n) * n;
 
@@ -35,12 +36,14 @@ DEM_ALWAYS_INLINE void tangentialSpringStep(const ContactGeometry& g, double kt,
     const Vec3 spring = -kt * xi;
     const Vec3 damp = -ct * vt;
     const Vec3 trial = spring + damp;
-    const double trialSq = trial.squaredNorm();
+    // the part the limit caps: all of it, or (LIGGGHTS) the spring alone
+    const Vec3& capped = capSpringOnly ? spring : trial;
+    const double trialSq = capped.squaredNorm();
 
     if (trialSq > fnLimit * fnLimit) {
         // Sliding: the force sits on the Coulomb cone and the spring is reset so that it alone
         // carries that force; all tangential work is then friction. (trialSq > 0 here.)
-        const Vec3 ft = trial * (fnLimit / std::sqrt(trialSq));
+        const Vec3 ft = capped * (fnLimit / std::sqrt(trialSq));
         xi = kt > 0.0 ? Vec3(ft * (-1.0 / kt)) : Vec3::Zero();
         // While sliding, friction work not stored in the spring is dissipated; the work itself
         // is booked by the driver, the change of stored spring energy here.

@@ -1,5 +1,5 @@
 // The keys every contact law reads alike from its interaction block: restitution, friction,
-// rollingFriction (CommonContactParams, contact/ContactLaw.hpp).
+// rollingFriction, tangentialCap (CommonContactParams, contact/ContactLaw.hpp).
 #pragma once
 
 #include "contact/ContactLaw.hpp"
@@ -8,7 +8,8 @@ namespace dem {
 
 class Dict;
 
-/// Reads and checks restitution (required, in (0, 1]), friction and rollingFriction (>= 0).
+/// Reads and checks restitution (required, in (0, 1]), friction and rollingFriction (>= 0),
+/// and tangentialCap (total | springOnly, default total).
 CommonContactParams readCommonContactParams(const Dict& d);
 
 } // namespace dem

@@ -54,7 +54,8 @@ DEM_ALWAYS_INLINE ContactForce HertzMindlin::compute(const ContactGeometry& g, C
     normalSpringDashpot(spring, -cn * vn, 0.4 * spring * d, g, f); // energy (2/5) kh d^2.5
     const double fn = f.normalForce;
     const double kt = 8.0 * p_.effShear * sqrtRd;
-    tangentialSpringStep(g, kt, ctPerCn_ * cn, p_.common.friction * fn, dt, h, f);
+    tangentialSpringStep(g, kt, ctPerCn_ * cn, p_.common.friction * fn, dt, h, f,
+                         p_.common.capSpringOnly);
     applyRollingResistance(p_.common, g, f);
     return f;
 }
@@ -62,6 +63,7 @@ DEM_ALWAYS_INLINE ContactForce HertzMindlin::compute(const ContactGeometry& g, C
 DEM_ALWAYS_INLINE void HertzMindlin::computeBatch(SphereContactBatch& b, double dt) const {
     const double k43E = 4.0 / 3.0 * p_.effYoungs, k8G = 8.0 * p_.effShear;
     const double alpha = alpha_, ctPerCn = ctPerCn_, mu = p_.common.friction;
+    const bool springOnly = p_.common.capSpringOnly;
     alignas(64) double fn[SphereContactBatch::kLanes];
 #pragma omp simd
     for (unsigned c = 0; c < b.n; ++c) {
@@ -70,7 +72,7 @@ DEM_ALWAYS_INLINE void HertzMindlin::computeBatch(SphereContactBatch& b, double 
         const double spring = k43E * sqrtRd * d;
         const double cn = alpha * std::sqrt(b.effMass[c] * k43E * sqrtRd);
         fn[c] = springDashpotLane(b, c, spring, cn, 0.4 * spring * d, k8G * sqrtRd, ctPerCn * cn,
-                                  mu, dt);
+                                  mu, dt, springOnly);
     }
     b.rolling = false;
     if (p_.common.rollingFriction > 0.0) rollingResistanceLanes(b, fn, p_.common.rollingFriction);

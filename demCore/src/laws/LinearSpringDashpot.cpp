@@ -71,7 +71,7 @@ DEM_ALWAYS_INLINE ContactForce LinearSpringDashpot::compute(const ContactGeometr
     const double spring = p_.kn * g.overlap;
     normalSpringDashpot(spring, -cnPerRootMass_ * rootMass * vn, 0.5 * spring * g.overlap, g, f);
     tangentialSpringStep(g, kt_, ctPerRootMass_ * rootMass, p_.common.friction * f.normalForce, dt,
-                         h, f);
+                         h, f, p_.common.capSpringOnly);
     applyRollingResistance(p_.common, g, f);
     return f;
 }
@@ -79,13 +79,14 @@ DEM_ALWAYS_INLINE ContactForce LinearSpringDashpot::compute(const ContactGeometr
 DEM_ALWAYS_INLINE void LinearSpringDashpot::computeBatch(SphereContactBatch& b, double dt) const {
     const double kn = p_.kn, kt = kt_, cn = cnPerRootMass_, ct = ctPerRootMass_;
     const double mu = p_.common.friction;
+    const bool springOnly = p_.common.capSpringOnly;
     alignas(64) double fn[SphereContactBatch::kLanes];
 #pragma omp simd
     for (unsigned c = 0; c < b.n; ++c) {
         const double rootMass = std::sqrt(b.effMass[c]);
         const double spring = kn * b.overlap[c];
         fn[c] = springDashpotLane(b, c, spring, cn * rootMass, 0.5 * spring * b.overlap[c], kt,
-                                  ct * rootMass, mu, dt);
+                                  ct * rootMass, mu, dt, springOnly);
     }
     b.rolling = false;
     if (p_.common.rollingFriction > 0.0) rollingResistanceLanes(b, fn, p_.common.rollingFriction);
