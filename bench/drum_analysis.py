@@ -26,7 +26,7 @@ and printed:
    the warm-up step, per code.
 4. Contacts at the end of the timed run, counted from the positions in the same way for both
    codes (pairs: centre distance < d; wall: distance to a cap, or to a facet of the drum as it
-   has turned by then, < r; an analytic cylinder for WALL=cylinder), beside each code's own
+   has turned by then, < r; DEMFoam's analytic cylinder for its WALL=cylinder runs), beside each code's own
    count (LIGGGHTS compute contact/atom pairs, DEMFoam's log: pairs + wall touches).
 """
 import glob
@@ -105,7 +105,7 @@ def lig_dump(path):
             on = True
             continue
         f = line.split()
-        if on and len(f) == 6:
+        if on and len(f) >= 6:
             r.append(float(f[2]))
             x.append([float(f[3]), float(f[4]), float(f[5])])
     return np.array(x), np.array(r)
@@ -123,12 +123,13 @@ def count_pairs(x, r):
     return total
 
 
-def count_wall(x, r, pj, t):
-    """Wall touches of spheres at x (radius r) with the drum at time t (turned by omega t)."""
+def count_wall(x, r, pj, t, wall):
+    """Wall touches of spheres at x (radius r) with the drum at time t (turned by omega t):
+    wall 'mesh' (the STL's facets) or 'cylinder' (DEMFoam's analytic cylinder)."""
     R, L, nseg = pj["R"], pj["L"], pj["segments"]
     caps = int(np.count_nonzero(x[:, 1] < r)) + int(np.count_nonzero(L - x[:, 1] < r))
     rho = np.hypot(x[:, 0], x[:, 2])
-    if pj["wall"] == "cylinder":
+    if wall == "cylinder":
         return caps + int(np.count_nonzero(rho + r > R))
     # the facets of the 96-gon, in the drum's own frame: turning by alpha right-handed about +y
     # takes the angle u = atan2(z, x) of a body point to u - alpha
@@ -226,8 +227,8 @@ def main():
         xl, rl = lig_dump(dump)
         tl = max(lt) * dt if lt else pj["steps"] * dt
         xd, rd = dt_[last][4], dt_[last][5]
-        pl, wl = count_pairs(xl, rl), count_wall(xl, rl, pj, tl)
-        pd, wd = count_pairs(xd, rd), count_wall(xd, rd, pj, last * dt)
+        pl, wl = count_pairs(xl, rl), count_wall(xl, rl, pj, tl, "mesh")     # LIGGGHTS: the STL
+        pd, wd = count_pairs(xd, rd), count_wall(xd, rd, pj, last * dt, pj["wall"])
         dl, _ = dem_log(os.path.join(d, "dem", "run.log"))
         own_l = "%d pairs" % round(lt[max(lt)][5] / 2) if lt else "?"
         own_d = "%d (pairs + wall)" % dl[max(dl)][0] if dl else "?"

@@ -183,6 +183,110 @@ def fmt(x):
     return repr(float(x))
 
 
+def coefficients():
+    """Per pair kind: m*, zeta, the restitution e and tangentialDampingRatio for DEMFoam, and
+    the Cn, Ct that DEMFoam gets back from them; and the shortest collision time."""
+    m = sphere_mass(D, RHO)
+    kinds = {}
+    for name, meff in (("grain-grain", 0.5 * m), ("grain-wall", m)):
+        zeta = CN / (2.0 * math.sqrt(KN * meff))
+        if not zeta < 1.0 - 1e-9:
+            sys.exit("%s: zeta %g >= 1 is not handled here" % (name, zeta))
+        e, w0tc = clamped_restitution(zeta)
+        zeta_t = CT / (2.0 * math.sqrt(KT * 2.0 / 7.0 * meff))
+        ratio = zeta_t / zeta
+        # what DEMFoam does with e and ratio
+        zeta_back = damping_ratio_clamped(e)
+        cn_back = 2.0 * zeta_back * math.sqrt(KN * meff)
+        ct_back = 2.0 * ratio * zeta_back * math.sqrt(KT * 2.0 / 7.0 * meff)
+        kinds[name] = dict(meff=meff, zeta=zeta, e=e, ratio=ratio, zeta_t=zeta_t,
+                           cn_back=cn_back, ct_back=ct_back, tc=w0tc / math.sqrt(KN / meff),
+                           e_textbook=math.exp(-zeta * math.pi / math.sqrt(1 - zeta * zeta)))
+    tc_min = min(k["tc"] for k in kinds.values())
+    if DT > tc_min / 5.0:
+        sys.exit("dt = %g exceeds t_c/5 = %g (DEMFoam refuses it)" % (DT, tc_min / 5.0))
+    return kinds, tc_min
+
+
+def dem_wall(kind, stl="../drum.stl", rpm=RPM):
+    """The walls: entry of DEMFoam's case (rpm 0: a static drum)."""
+    motion = ("    motion: {type: rotation, origin: [0, 0, 0], axis: [0, 1, 0], rpm: %s}\n" % fmt(rpm)
+              if rpm else "")
+    if kind == "mesh":
+        return ("  # the STL that LIGGGHTS reads, turning about +y through the origin\n"
+                "  - name: drum\n    type: mesh\n    material: steel\n    file: %s\n" % stl + motion)
+    return ("  # WALL=cylinder: the analytic capped cylinder instead of the STL (the STL's flat\n"
+            "  # facets lie up to R (1 - cos(pi/96)) = %.3g mm inside this radius)\n"
+            "  - name: drum\n    type: cylinder\n    material: steel\n    base: [0, 0, 0]\n"
+            "    axis: [0, 1, 0]\n    radius: %s\n    length: %s\n    capped: true\n"
+            % (1e3 * R * (1 - math.cos(math.pi / SEGMENTS)), fmt(R), fmt(L))
+            + (motion.replace("origin: [0, 0, 0], axis: [0, 1, 0], ", "") if rpm else ""))
+
+
+def dem_case(kinds, wall, steps, every, cap="", gravity=GRAVITY, mu=MU, kind="mesh"):
+    """DEMFoam's dem.yaml from bench/dem/drum.yaml.in: a run of `steps` steps with snapshots and
+    log lines every `every` steps."""
+    with open(os.path.join(HERE, "dem", "drum.yaml.in")) as f:
+        txt = f.read()
+    cap_line = ("    tangentialCap: %s\n" % cap) if cap else ""
+    txt = txt.replace("@TANGENTIAL_CAP@\n", cap_line)     # a whole line, or nothing
+    subs = {
+        "DT": fmt(DT), "DENSITY": fmt(RHO), "GRAVITY": fmt(gravity), "WALL": wall.rstrip("\n"),
+        "KN": fmt(KN), "KT_RATIO": fmt(KT / KN), "MU": fmt(mu), "SKIN": fmt(SKIN),
+        "E_GG": fmt(kinds["grain-grain"]["e"]), "E_GW": fmt(kinds["grain-wall"]["e"]),
+        "TR_GG": fmt(kinds["grain-grain"]["ratio"]), "TR_GW": fmt(kinds["grain-wall"]["ratio"]),
+        "N": str(N), "WALL_KIND": kind, "END_TIME": fmt(steps * DT),
+        "SNAP_INTERVAL": fmt(every * DT), "LOG_INTERVAL": fmt(every * DT),
+    }
+    for k, v in subs.items():
+        txt = txt.replace("@%s@" % k, v)
+    left = re.findall(r"@[A-Z0-9_]+@", txt)
+    if left:
+        sys.exit("unfilled placeholders in drum.yaml.in: %s" % left)
+    return txt
+
+
+def lig_params(steps, every, period=60.0 / RPM, gravity=GRAVITY, mu=MU):
+    """LIGGGHTS' params file for in.drum (period 0: a static drum; gravity 0: none)."""
+    t = "# written by bench/gen_drum.py\n"
+    t += "variable dt equal %s\n" % fmt(DT)
+    t += "variable skin equal %s\n" % fmt(SKIN)
+    t += "variable nsteps equal %d\n" % steps
+    t += "variable nthermo equal %d\n" % every
+    t += "variable period equal %s\n" % fmt(period)
+    t += "variable gravity equal %s\n" % fmt(-gravity)
+    # type 1 = grains, type 2 = the drum; every pair the same numbers
+    for key, val in (("kn", KN), ("kt", KT), ("gamman_abs", CN), ("gammat_abs", CT),
+                     ("coefficientFriction", mu)):
+        t += "fix m_%s all property/global %s peratomtypepair 2 %s\n" % (key, key, " ".join([fmt(val)] * 4))
+    return t
+
+
+def lig_data(parts, vel=None):
+    """LIGGGHTS data file: type-1 grains at parts (x, y, z), optionally with velocities."""
+    t = "LIGGGHTS data file, written by bench/gen_drum.py\n\n"
+    t += "%d atoms\n2 atom types\n\n" % len(parts)
+    t += "%.10e %.10e xlo xhi\n" % (-R - DOMAIN_MARGIN, R + DOMAIN_MARGIN)
+    t += "%.10e %.10e ylo yhi\n" % (-DOMAIN_MARGIN, L + DOMAIN_MARGIN)
+    t += "%.10e %.10e zlo zhi\n\n" % (-R - DOMAIN_MARGIN, R + DOMAIN_MARGIN)
+    t += "Atoms\n\n"
+    # atom_style granular: id type diameter density x y z
+    t += "".join("%d 1 %.10e %s %.10e %.10e %.10e\n" % (k + 1, D, fmt(RHO), x, y, z)
+                 for k, (x, y, z) in enumerate(parts))
+    if vel is not None:
+        t += "\nVelocities\n\n"
+        t += "".join("%d %.10e %.10e %.10e 0 0 0\n" % (k + 1, u, v, w) for k, (u, v, w) in enumerate(vel))
+    return t
+
+
+def dem_particles(parts, vel=None):
+    t = "# x y z diameter (m)%s, written by bench/gen_drum.py\n" % (" vx vy vz (m/s)" if vel else "")
+    for k, (x, y, z) in enumerate(parts):
+        t += "%.10e %.10e %.10e %.10e" % (x, y, z, D)
+        t += (" %.10e %.10e %.10e\n" % vel[k]) if vel else "\n"
+    return t
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--out", required=True)
@@ -203,26 +307,8 @@ def main():
     if args.tangential_cap and not re.match(r"^[A-Za-z0-9_.+-]+$", args.tangential_cap):
         sys.exit("tangential-cap must be a plain word or number (got %r)" % args.tangential_cap)
 
-    # ---- coefficients ----------------------------------------------------------------------
+    kinds, tc_min = coefficients()
     m = sphere_mass(D, RHO)
-    kinds = {}   # name -> dict
-    for name, meff in (("grain-grain", 0.5 * m), ("grain-wall", m)):
-        zeta = CN / (2.0 * math.sqrt(KN * meff))
-        if not zeta < 1.0 - 1e-9:
-            sys.exit("%s: zeta %g >= 1 is not handled here" % (name, zeta))
-        e, w0tc = clamped_restitution(zeta)
-        zeta_t = CT / (2.0 * math.sqrt(KT * 2.0 / 7.0 * meff))
-        ratio = zeta_t / zeta
-        # what DEMFoam does with e and ratio
-        zeta_back = damping_ratio_clamped(e)
-        cn_back = 2.0 * zeta_back * math.sqrt(KN * meff)
-        ct_back = 2.0 * ratio * zeta_back * math.sqrt(KT * 2.0 / 7.0 * meff)
-        kinds[name] = dict(meff=meff, zeta=zeta, e=e, ratio=ratio, zeta_t=zeta_t,
-                           cn_back=cn_back, ct_back=ct_back, tc=w0tc / math.sqrt(KN / meff),
-                           e_textbook=math.exp(-zeta * math.pi / math.sqrt(1 - zeta * zeta)))
-    tc_min = min(k["tc"] for k in kinds.values())
-    if DT > tc_min / 5.0:
-        sys.exit("dt = %g exceeds t_c/5 = %g (DEMFoam refuses it)" % (DT, tc_min / 5.0))
     # the tangential ratio is the same for both kinds (Ct/Cn and kt/kn are); DEMFoam takes it
     # per interaction, so each gets its own anyway
     omega = 2.0 * math.pi * RPM / 60.0
@@ -241,46 +327,15 @@ def main():
     write_stl(stl, tris)
 
     # ---- DEMFoam -----------------------------------------------------------------------
-    with open(os.path.join(dem_dir, "particles.txt"), "w") as f:
-        f.write("# x y z diameter (m), written by bench/gen_drum.py\n")
-        for (x, y, z) in parts:
-            f.write("%.10e %.10e %.10e %.10e\n" % (x, y, z, D))
-    shutil.copy(os.path.join(dem_dir, "particles.txt"), os.path.join(chk_dir, "particles.txt"))
-    if args.wall == "mesh":
-        wall = ("  # the STL that LIGGGHTS reads, turning about +y through the origin\n"
-                "  - name: drum\n    type: mesh\n    material: steel\n    file: ../drum.stl\n"
-                "    motion: {type: rotation, origin: [0, 0, 0], axis: [0, 1, 0], rpm: %s}\n"
-                % fmt(RPM))
-    else:
-        wall = ("  # WALL=cylinder: the analytic capped cylinder instead of the STL (the STL's flat\n"
-                "  # facets lie up to R (1 - cos(pi/96)) = %.3g mm inside this radius)\n"
-                "  - name: drum\n    type: cylinder\n    material: steel\n    base: [0, 0, 0]\n"
-                "    axis: [0, 1, 0]\n    radius: %s\n    length: %s\n    capped: true\n"
-                "    motion: {type: rotation, rpm: %s}\n"
-                % (1e3 * R * (1 - math.cos(math.pi / SEGMENTS)), fmt(R), fmt(L), fmt(RPM)))
-    cap_line = ("    tangentialCap: %s\n" % args.tangential_cap) if args.tangential_cap else ""
-    with open(os.path.join(HERE, "dem", "drum.yaml.in")) as f:
-        tmpl = f.read()
-    subs = {
-        "DT": fmt(DT), "DENSITY": fmt(RHO), "GRAVITY": fmt(GRAVITY), "WALL": wall.rstrip("\n"),
-        "KN": fmt(KN), "KT_RATIO": fmt(KT / KN), "MU": fmt(MU), "SKIN": fmt(SKIN),
-        "E_GG": fmt(kinds["grain-grain"]["e"]), "E_GW": fmt(kinds["grain-wall"]["e"]),
-        "TR_GG": fmt(kinds["grain-grain"]["ratio"]), "TR_GW": fmt(kinds["grain-wall"]["ratio"]),
-        "N": str(N), "WALL_KIND": args.wall,
-    }
-    runs = ((dem_dir, args.steps, args.sample), (chk_dir, args.check_steps, args.check_every))
-    for d, steps, every in runs:
-        if steps == 0:
-            continue
-        txt = tmpl.replace("@TANGENTIAL_CAP@\n", cap_line)   # a whole line, or nothing
-        for k, v in dict(subs, END_TIME=fmt(steps * DT), SNAP_INTERVAL=fmt(every * DT),
-                         LOG_INTERVAL=fmt(every * DT)).items():
-            txt = txt.replace("@%s@" % k, v)
-        left = re.findall(r"@[A-Z0-9_]+@", txt)
-        if left:
-            sys.exit("unfilled placeholders in drum.yaml.in: %s" % left)
-        with open(os.path.join(d, "dem.yaml"), "w") as f:
-            f.write(txt)
+    for d in (dem_dir, chk_dir):
+        with open(os.path.join(d, "particles.txt"), "w") as f:
+            f.write(dem_particles(parts))
+    wall = dem_wall(args.wall)
+    for d, steps, every in ((dem_dir, args.steps, args.sample),
+                            (chk_dir, args.check_steps, args.check_every)):
+        if steps > 0:
+            with open(os.path.join(d, "dem.yaml"), "w") as f:
+                f.write(dem_case(kinds, wall, steps, every, cap=args.tangential_cap, kind=args.wall))
 
     # ---- LIGGGHTS ----------------------------------------------------------------------
     shutil.copy(os.path.join(HERE, "liggghts", "in.drum"), os.path.join(lig_dir, "in.drum"))
@@ -288,28 +343,9 @@ def main():
     for name, steps, every in (("params.in", args.steps, args.sample),
                                ("check.in", args.check_steps, args.check_every)):
         with open(os.path.join(lig_dir, name), "w") as f:
-            f.write("# written by bench/gen_drum.py\n")
-            f.write("variable dt equal %s\n" % fmt(DT))
-            f.write("variable skin equal %s\n" % fmt(SKIN))
-            f.write("variable nsteps equal %d\n" % steps)
-            f.write("variable nthermo equal %d\n" % every)
-            f.write("variable period equal %s\n" % fmt(period))
-            f.write("variable gravity equal %s\n" % fmt(-GRAVITY))
-            # type 1 = grains, type 2 = the drum; every pair the same numbers
-            for key, val in (("kn", KN), ("kt", KT), ("gamman_abs", CN), ("gammat_abs", CT),
-                             ("coefficientFriction", MU)):
-                f.write("fix m_%s all property/global %s peratomtypepair 2 %s\n"
-                        % (key, key, " ".join([fmt(val)] * 4)))
+            f.write(lig_params(steps, every))
     with open(os.path.join(lig_dir, "data.drum"), "w") as f:
-        f.write("LIGGGHTS data file, written by bench/gen_drum.py\n\n")
-        f.write("%d atoms\n2 atom types\n\n" % len(parts))
-        f.write("%.10e %.10e xlo xhi\n" % (-R - DOMAIN_MARGIN, R + DOMAIN_MARGIN))
-        f.write("%.10e %.10e ylo yhi\n" % (-DOMAIN_MARGIN, L + DOMAIN_MARGIN))
-        f.write("%.10e %.10e zlo zhi\n\n" % (-R - DOMAIN_MARGIN, R + DOMAIN_MARGIN))
-        f.write("Atoms\n\n")
-        for k, (x, y, z) in enumerate(parts):
-            # atom_style granular: id type diameter density x y z
-            f.write("%d 1 %.10e %s %.10e %.10e %.10e\n" % (k + 1, D, fmt(RHO), x, y, z))
+        f.write(lig_data(parts))
 
     # ---- summary -----------------------------------------------------------------------
     zs = sorted(set(p[2] for p in parts))

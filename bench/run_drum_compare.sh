@@ -17,6 +17,8 @@
 #      start, writing the kinetic energy every CHECK_EVERY steps (LIGGGHTS thermo, DEMFoam
 #      snapshots); the grains fall, touch the shell and each other, and the two codes' kinetic
 #      energies must agree closely.
+#      Then bench/drum_pair_check.py (PAIR_CHECK=1): six single collisions (grain-grain and
+#      grain-wall, head-on, oblique, oblique without sliding) in both codes, from the same numbers.
 #   3. The timed runs, REPEAT times, alternating: LIGGGHTS `run STEPS` in one process (time = its
 #      "Loop time": the step loop, including the thermo output every SAMPLE steps, no setup, no
 #      input reading); then `demRun dem -threads THREADS` (time = the "wall time" demRun prints:
@@ -38,7 +40,7 @@
 #
 # Environment (defaults):
 #   WORK=/tmp/demfoam_drum_bench  SAMPLE=10000  WARMUP=STEPS/2  REPEAT=1
-#   CHECK_STEPS=2000 (0: no check)  CHECK_EVERY=100
+#   CHECK_STEPS=2000 (0: no check)  CHECK_EVERY=100  PAIR_CHECK=1 (0: no single collisions)
 #   THREADS=1        demRun -threads (OMP_NUM_THREADS is set to it)
 #   LIGGGHTS_NP=1    MPI ranks of LIGGGHTS; > 1 runs mpirun --allow-run-as-root --oversubscribe -np N
 #                    (peak RSS is then that of the largest rank)
@@ -63,6 +65,7 @@ WARMUP=${WARMUP:-$((STEPS / 2))}
 REPEAT=${REPEAT:-1}
 CHECK_STEPS=${CHECK_STEPS:-2000}
 CHECK_EVERY=${CHECK_EVERY:-100}
+PAIR_CHECK=${PAIR_CHECK:-1}
 THREADS=${THREADS:-1}
 LIGGGHTS_NP=${LIGGGHTS_NP:-1}
 WALL=${WALL:-mesh}
@@ -160,6 +163,15 @@ if (( CHECK_STEPS > 0 )); then
     grep -q '^ERROR' "$LIG/screen.check.txt" && die "LIGGGHTS error: $LIG/screen.check.txt"
 fi
 
+rm -f "$WORK/pair.txt"
+if [[ $PAIR_CHECK == 1 ]]; then
+    echo "-- single collisions (bench/drum_pair_check.py)"
+    PAIR_ARGS=(--out "$WORK/pair" --demrun "$DEMRUN" --liggghts "$LIGGGHTS")
+    [[ -n $TANGENTIAL ]] && PAIR_ARGS+=(--tangential-cap "$TANGENTIAL")
+    "$PYTHON" "$HERE/drum_pair_check.py" "${PAIR_ARGS[@]}" > "$WORK/pair.txt" 2>&1 ||
+        die "drum_pair_check.py failed: $WORK/pair.txt"
+fi
+
 # --- the timed runs ---------------------------------------------------------------------------
 LIG_T=""; DEM_T=""; LOADS=""; LIG_RSS=0; DEM_RSS=0
 for ((r = 1; r <= REPEAT; r++)); do
@@ -207,4 +219,5 @@ print("peak RSS: LIGGGHTS %.1f MiB, DEMFoam %.1f MiB" % (lr / 1024, dr / 1024))
 EOF
     echo
     "$PYTHON" "$HERE/drum_analysis.py" "$WORK"
+    if [[ -f $WORK/pair.txt ]]; then echo; cat "$WORK/pair.txt"; fi
 } | tee "$WORK/results.txt"
