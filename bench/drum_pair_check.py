@@ -3,9 +3,9 @@
 
     bench/drum_pair_check.py --out DIR [--demrun PATH] [--liggghts EXE] [--tangential-cap VALUE]
 
-Six collisions, each run by DEMFoam (bench/dem/drum.yaml.in) and LIGGGHTS (bench/liggghts/in.drum)
+Eight collisions, each run by DEMFoam (bench/dem/drum.yaml.in) and LIGGGHTS (bench/liggghts/in.drum)
 from the same numbers (imported from bench/gen_drum.py), without gravity, the drum's STL held
-still, 0.1 m/s normal impact speed, starting 0.01 mm apart:
+still unless said otherwise, 0.1 m/s normal impact speed, starting 0.01 mm apart:
 
     gg-head       two grains head-on
     gg-oblique    two grains, each with 0.05 m/s across the line of centres as well
@@ -13,6 +13,8 @@ still, 0.1 m/s normal impact speed, starting 0.01 mm apart:
     gw-head       a grain onto the middle of a shell facet, along its normal
     gw-oblique    the same at 45 degrees
     gw-stick      gw-oblique with friction 100
+    gw-turning    gw-head with the drum turning at its 30 rpm (the facet slides under the grain)
+    gw-turn-stick gw-turning with friction 100
 
 Printed per collision and code: the normal restitution (rebound over approach speed of the
 normal relative velocity), the tangential velocity after (grain-grain: of the relative velocity
@@ -54,12 +56,15 @@ def cases():
     gg = [(-(r + 0.5 * GAP0), y, 0.0), (r + 0.5 * GAP0, y, 0.0)]
     obl = [(V * s2 * (n[i] + t[i])) for i in range(3)]
     return {
-        "gg-head": (gg, [(0.5 * V, 0.0, 0.0), (-0.5 * V, 0.0, 0.0)], g.MU, (1.0, 0.0, 0.0)),
-        "gg-oblique": (gg, [(0.5 * V, 0.0, 0.25 * V), (-0.5 * V, 0.0, -0.25 * V)], g.MU, (1.0, 0.0, 0.0)),
-        "gg-stick": (gg, [(0.5 * V, 0.0, 0.25 * V), (-0.5 * V, 0.0, -0.25 * V)], 100.0, (1.0, 0.0, 0.0)),
-        "gw-head": ([c], [tuple(V * x for x in n)], g.MU, n),
-        "gw-oblique": ([c], [tuple(obl)], g.MU, n),
-        "gw-stick": ([c], [tuple(obl)], 100.0, n),
+        # name: (positions, velocities, friction, normal, drum rpm)
+        "gg-head": (gg, [(0.5 * V, 0.0, 0.0), (-0.5 * V, 0.0, 0.0)], g.MU, (1.0, 0.0, 0.0), 0),
+        "gg-oblique": (gg, [(0.5 * V, 0.0, 0.25 * V), (-0.5 * V, 0.0, -0.25 * V)], g.MU, (1.0, 0.0, 0.0), 0),
+        "gg-stick": (gg, [(0.5 * V, 0.0, 0.25 * V), (-0.5 * V, 0.0, -0.25 * V)], 100.0, (1.0, 0.0, 0.0), 0),
+        "gw-head": ([c], [tuple(V * x for x in n)], g.MU, n, 0),
+        "gw-oblique": ([c], [tuple(obl)], g.MU, n, 0),
+        "gw-stick": ([c], [tuple(obl)], 100.0, n, 0),
+        "gw-turning": ([c], [tuple(V * x for x in n)], g.MU, n, g.RPM),
+        "gw-turn-stick": ([c], [tuple(V * x for x in n)], 100.0, n, g.RPM),
     }
 
 
@@ -91,13 +96,13 @@ def main():
     stl = os.path.join(out, "drum.stl")
     g.write_stl(stl, g.stl_triangles())
     env = dict(os.environ, OMP_NUM_THREADS="1")
-    print("single collisions, %d steps of %g s, no gravity, drum held still (bench/drum_pair_check.py)"
-          % (STEPS, g.DT))
+    print("single collisions, %d steps of %g s, no gravity, drum held still but in gw-turn* "
+          "(bench/drum_pair_check.py)" % (STEPS, g.DT))
     print("  clamped-exact restitution for this damping (continuous time): grain-grain %.4f, "
           "grain-wall %.4f" % (kinds["grain-grain"]["e"], kinds["grain-wall"]["e"]))
-    print("  collision     friction  e LIGGGHTS     e DEMFoam      |vt| LIGGGHTS  |vt| DEMFoam   "
+    print("  collision      friction  e LIGGGHTS     e DEMFoam      |vt| LIGGGHTS  |vt| DEMFoam   "
           "spin_y LIGGGHTS  spin_y DEMFoam   max rel diff")
-    for name, (pos, vel, mu, n) in cases().items():
+    for name, (pos, vel, mu, n, rpm) in cases().items():
         d = os.path.join(out, name)
         dd, ld = os.path.join(d, "dem"), os.path.join(d, "liggghts")
         os.makedirs(dd)
@@ -105,12 +110,12 @@ def main():
         with open(os.path.join(dd, "particles.txt"), "w") as f:
             f.write(g.dem_particles(pos, vel))
         with open(os.path.join(dd, "dem.yaml"), "w") as f:
-            f.write(g.dem_case(kinds, g.dem_wall("mesh", stl="../../drum.stl", rpm=0), STEPS, STEPS,
+            f.write(g.dem_case(kinds, g.dem_wall("mesh", stl="../../drum.stl", rpm=rpm), STEPS, STEPS,
                                cap=args.tangential_cap, gravity=0.0, mu=mu))
         shutil.copy(os.path.join(HERE, "liggghts", "in.drum"), os.path.join(ld, "in.drum"))
         shutil.copy(stl, os.path.join(ld, "drum.stl"))
         with open(os.path.join(ld, "pair.in"), "w") as f:
-            f.write(g.lig_params(STEPS, STEPS, period=0.0, gravity=0.0, mu=mu))
+            f.write(g.lig_params(STEPS, STEPS, period=60.0 / rpm if rpm else 0.0, gravity=0.0, mu=mu))
         with open(os.path.join(ld, "data.pair"), "w") as f:
             f.write(g.lig_data(pos, vel))
         with open(os.path.join(dd, "run.log"), "w") as f:
@@ -141,7 +146,7 @@ def main():
         scale = max(np.abs(lv).max(), 1e-30)
         wscale = max(np.abs(lw).max(), V / g.D)
         diff = max(np.abs(lv - dv).max() / scale, np.abs(lw - dw).max() / wscale)
-        print("  %-12s  %8g  %.10f   %.10f   %.6e   %.6e   %+.6e   %+.6e   %.1e"
+        print("  %-13s  %8g  %.10f   %.10f   %.6e   %.6e   %+.6e   %+.6e   %.1e"
               % (name, mu, el, ed, np.linalg.norm(tl), np.linalg.norm(td), sl, sd, diff))
     print("  (max rel diff: largest difference of any velocity or spin component, over the largest "
           "velocity, resp. spin, of the LIGGGHTS run)")
