@@ -58,12 +58,20 @@ def lig_thermo(path):
     return rows
 
 
-def dem_snapshots(case, rho):
-    """dict step -> (KE total, com x, com y, com z, positions) from DEMFoam's snapshots."""
+def on_grid(step, every):
+    """A DEMFoam output step moved to the sample grid when it is within 2 steps of it (its
+    clock is a sum of time steps; gen_drum.py sets the intervals so that it is not needed)."""
+    k = int(round(step / float(every))) * every
+    return k if abs(step - k) <= 2 else step
+
+
+def dem_snapshots(case, rho, every):
+    """dict step -> (KE total, com x, com y, com z, positions, radii) from DEMFoam's snapshots."""
     out = {}
     for p in sorted(glob.glob(os.path.join(case, "particles", "particles_*.h5"))):
         with h5py.File(p, "r") as h:
-            step = int(h.attrs["step"])
+            raw = int(h.attrs["step"])
+            step = on_grid(raw, every)
             x = h["position"][...]
             v = h["velocity"][...]
             w = h["angularVelocity"][...]
@@ -71,11 +79,11 @@ def dem_snapshots(case, rho):
         m = rho * 4.0 / 3.0 * math.pi * r ** 3
         ke = 0.5 * np.sum(m * np.sum(v * v, axis=1)) + 0.5 * np.sum(0.4 * m * r * r * np.sum(w * w, axis=1))
         com = (m[:, None] * x).sum(axis=0) / m.sum()
-        out[step] = (float(ke), com[0], com[1], com[2], x, r)
+        out[step] = (float(ke), com[0], com[1], com[2], x, r, raw)
     return out
 
 
-def dem_log(path):
+def dem_log(path, every=1):
     """DEMFoam log lines: dict step -> (contacts, KE); and the banner's coefficients."""
     rows, coeffs = {}, {}
     if not os.path.exists(path):
@@ -83,7 +91,7 @@ def dem_log(path):
     for line in open(path):
         m = re.match(r"time \S+\s+steps (\d+).*contacts (\d+).*KE (\S+) J", line)
         if m:
-            rows[int(m.group(1))] = (int(m.group(2)), float(m.group(3)))
+            rows[on_grid(int(m.group(1)), every)] = (int(m.group(2)), float(m.group(3)))
         m = re.match(r"(\S+)-(\S+): linearSpringDashpot (.*)", line)
         if m:
             coeffs[(m.group(1), m.group(2))] = dict(kv.split("=") for kv in m.group(3).split())
@@ -175,8 +183,8 @@ def main():
 
     # 2. equal-physics check
     lc = lig_thermo(os.path.join(d, "liggghts", "screen.check.txt"))
-    dc = dem_snapshots(os.path.join(d, "check"), rho)
-    dlog, _ = dem_log(os.path.join(d, "check", "run.log"))
+    dc = dem_snapshots(os.path.join(d, "check"), rho, pj["check_every"])
+    dlog, _ = dem_log(os.path.join(d, "check", "run.log"), pj["check_every"])
     if lc and dc:
         print("\nequal-physics check: total kinetic energy from the identical start (J)")
         print("   step   t (ms)   LIGGGHTS            DEMFoam             DEMFoam/LIGGGHTS - 1")
@@ -191,7 +199,7 @@ def main():
 
     # 3. steady state
     lt = lig_thermo(os.path.join(d, "liggghts", "screen.txt"))
-    dt_ = dem_snapshots(os.path.join(d, "dem"), rho)
+    dt_ = dem_snapshots(os.path.join(d, "dem"), rho, pj["sample"])
     warm = pj["warmup"]
     print("\nsamples of the timed run (angle: centre of mass from the downward vertical, degrees, "
           "positive in the direction of rotation; KE translational + rotational, J)")
@@ -210,6 +218,8 @@ def main():
         if s in dt_:
             a, k = angle_deg(dt_[s][1], dt_[s][3], rpm), dt_[s][0]
             row += "   %8.3f      %.5e" % (a, k)
+            if dt_[s][6] != s:
+                row += "   (DEMFoam's snapshot at step %d)" % dt_[s][6]
             if s >= warm and s > 0:
                 da.append(a), dk.append(k)
         print(row + ("   (warm-up)" if s < warm else ""))
@@ -229,9 +239,9 @@ def main():
         xd, rd = dt_[last][4], dt_[last][5]
         pl, wl = count_pairs(xl, rl), count_wall(xl, rl, pj, tl, "mesh")     # LIGGGHTS: the STL
         pd, wd = count_pairs(xd, rd), count_wall(xd, rd, pj, last * dt, pj["wall"])
-        dl, _ = dem_log(os.path.join(d, "dem", "run.log"))
-        own_l = "%d pairs" % round(lt[max(lt)][5] / 2) if lt else "?"
-        own_d = "%d (pairs + wall)" % dl[max(dl)][0] if dl else "?"
+        dl, _ = dem_log(os.path.join(d, "dem", "run.log"), pj["sample"])
+        own_l = "%d pairs" % round(lt[last][5] / 2) if last in lt else "? (no thermo line)"
+        own_d = "%d (pairs + wall)" % dl[last][0] if last in dl else "? (no log line at that step)"
         print("\ncontacts at the end (step %d), counted from the positions: LIGGGHTS %d pairs + %d wall = %d;"
               "  DEMFoam %d pairs + %d wall = %d" % (last, pl, wl, pl + wl, pd, wd, pd + wd))
         print("  each code's own count: LIGGGHTS %s;  DEMFoam %s" % (own_l, own_d))

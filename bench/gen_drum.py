@@ -236,7 +236,9 @@ def dem_case(kinds, wall, steps, every, cap="", gravity=GRAVITY, mu=MU, kind="me
         "E_GG": fmt(kinds["grain-grain"]["e"]), "E_GW": fmt(kinds["grain-wall"]["e"]),
         "TR_GG": fmt(kinds["grain-grain"]["ratio"]), "TR_GW": fmt(kinds["grain-wall"]["ratio"]),
         "N": str(N), "WALL_KIND": kind, "END_TIME": fmt(steps * DT),
-        "SNAP_INTERVAL": fmt(every * DT), "LOG_INTERVAL": fmt(every * DT),
+        # DEMFoam writes when its clock (a sum of time steps) reaches a multiple of the interval;
+        # a hair under every*dt, so that the rounding of that sum cannot put it one step late
+        "SNAP_INTERVAL": fmt(every * DT * (1.0 - 1e-9)), "LOG_INTERVAL": fmt(every * DT * (1.0 - 1e-9)),
     }
     for k, v in subs.items():
         txt = txt.replace("@%s@" % k, v)
