@@ -17,8 +17,9 @@
 #      start, writing the kinetic energy every CHECK_EVERY steps (LIGGGHTS thermo, DEMFoam
 #      snapshots); the grains fall, touch the shell and each other, and the two codes' kinetic
 #      energies must agree closely.
-#      Then bench/drum_pair_check.py (PAIR_CHECK=1): six single collisions (grain-grain and
-#      grain-wall, head-on, oblique, oblique without sliding) in both codes, from the same numbers.
+#      Then bench/drum_pair_check.py (PAIR_CHECK=1): eight single collisions (grain-grain and
+#      grain-wall: head-on, oblique, oblique without sliding, on the turning drum) in both codes,
+#      from the same numbers.
 #   3. The timed runs, REPEAT times, alternating: LIGGGHTS `run STEPS` in one process (time = its
 #      "Loop time": the step loop, including the thermo output every SAMPLE steps, no setup, no
 #      input reading); then `demRun dem -threads THREADS` (time = the "wall time" demRun prints:
