@@ -19,7 +19,6 @@ using namespace dem;
 
 namespace {
 
-
 /// A closed drum about y: a shell of 2 x seg long triangles and two fans of seg triangles at
 /// the caps, normals inwards (as bench/gen_drum.py writes it).
 std::vector<Triangle> drumSoup(double R, double L, int seg) {
@@ -102,8 +101,9 @@ TEST(MeshGrid, FindsEveryTriangleWithinReachOfLongThinShellsAndFans) {
 TEST(MeshCandidates, ListedTrianglesGiveTheWholeMeshTouchesWhileTheDrumTurns) {
     const double R = 0.1, L = 0.05, skin = 0.0006, omega = 3.0;
     WallContactList::Walls walls;
-    walls.push_back(std::make_unique<MeshWall>(
-        "drum", 1, rotationMotion(Vec3::Zero(), Vec3::UnitY(), omega), TriangleMesh(drumSoup(R, L, 96))));
+    walls.push_back(std::make_unique<MeshWall>("drum", 1,
+                                               rotationMotion(Vec3::Zero(), Vec3::UnitY(), omega),
+                                               TriangleMesh(drumSoup(R, L, 96))));
     ParticleStore p;
     std::mt19937_64 rng(11);
     std::uniform_real_distribution<double> u(0, 1);
@@ -142,8 +142,9 @@ TEST(MeshCandidates, ListedTrianglesGiveTheWholeMeshTouchesWhileTheDrumTurns) {
     WallTouch fresh[Wall::kMaxTouches], listed[Wall::kMaxTouches];
     for (const WallCandidate& c : one.candidates()) {
         const int n = walls[0]->touchesOf(p, c.particle, fresh);
-        const int m = walls[0]->touchesAmong(p, c.particle, one.elements().data() + c.firstElement,
-                                             static_cast<std::size_t>(c.nElements), c.seenAt, listed);
+        const int m =
+            walls[0]->touchesAmong(p, c.particle, one.elements().data() + c.firstElement,
+                                   static_cast<std::size_t>(c.nElements), c.seenAt, listed);
         EXPECT_TRUE(sameTouches(fresh, n, listed, m)) << "particle " << c.particle;
         compared += n > 0;
     }

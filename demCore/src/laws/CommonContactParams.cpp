@@ -15,7 +15,8 @@ CommonContactParams readCommonContactParams(const Dict& d) {
     }
     p.friction = d.getNonNegative("friction", 0.5);
     p.rollingFriction = d.getNonNegative("rollingFriction", 0.0);
-    p.capSpringOnly = d.getChoice("tangentialCap", {"total", "springOnly"}, "total") == "springOnly";
+    p.capSpringOnly =
+        d.getChoice("tangentialCap", {"total", "springOnly"}, "total") == "springOnly";
     return p;
 }
 

@@ -2,9 +2,9 @@
 
 #include "contact/Restitution.hpp"
 #include "contact/TangentialSpring.hpp"
-#include "laws/CommonContactParams.hpp"
 #include "core/Error.hpp"
 #include "io/Dict.hpp"
+#include "laws/CommonContactParams.hpp"
 #include "sim/BatchedSphereSweep.hpp"
 
 #include <cmath>

@@ -172,7 +172,8 @@ void TriangleMesh::buildGrid() {
         if (isDegenerate(t)) continue;
         double longest = 0.0;
         for (int k = 0; k < 3; ++k)
-            longest = std::max(longest, (vertex_[tri_[t][(k + 1) % 3]] - vertex_[tri_[t][k]]).norm());
+            longest =
+                std::max(longest, (vertex_[tri_[t][(k + 1) % 3]] - vertex_[tri_[t][k]]).norm());
         width.push_back(2.0 * area_[t] / longest);
     }
     const Vec3 size = hi_ - lo_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <omp.h>
 
 namespace dem {
 
@@ -36,12 +37,12 @@ struct Level {
 
 } // namespace
 
-void NeighbourList::build(const ParticleStore& p, double skin) {
-    buildFrom(p, p.x, skin);
+void NeighbourList::build(const ParticleStore& p, double skin, int threads) {
+    buildFrom(p, p.x, skin, threads);
 }
 
 void NeighbourList::buildFrom(const ParticleStore& p, const std::vector<Vec3>& refPositions,
-                              double skin) {
+                              double skin, int threads) {
     // the old list stays alive until its history has moved onto the new one
     std::vector<std::uint32_t> oldOffset, oldNeighbour;
     std::vector<ContactHistory> oldHistory;
@@ -55,11 +56,12 @@ void NeighbourList::buildFrom(const ParticleStore& p, const std::vector<Vec3>& r
     neighbour_.reserve(oldNeighbour.size() + oldNeighbour.size() / 8);
     skin_ = skin;
     xRef_ = refPositions;
-    buildPairs(p, refPositions);
+    buildPairs(p, refPositions, threads);
     history_.assign(neighbour_.size(), ContactHistory{});
     // contact directions only where the narrow phase needs them (some particle is not a sphere)
     if (!p.shapes.empty()) hint_.assign(neighbour_.size(), NarrowPhaseHint{});
-    if (!oldHistory.empty()) carryHistory(p, oldOffset, oldNeighbour, oldHistory, oldHints, oldIds);
+    if (!oldHistory.empty())
+        carryHistory(p, oldOffset, oldNeighbour, oldHistory, oldHints, oldIds, threads);
     idOf_ = p.id;
     ++builds_;
 }
@@ -69,7 +71,7 @@ void NeighbourList::carryHistory(const ParticleStore& p,
                                  const std::vector<std::uint32_t>& oldNeighbour,
                                  const std::vector<ContactHistory>& oldHistory,
                                  const std::vector<NarrowPhaseHint>& oldHints,
-                                 const std::vector<ParticleId>& oldIds) {
+                                 const std::vector<ParticleId>& oldIds, int threads) {
     // Where each particle was in the old list: the same place unless particles were re-ordered,
     // added or removed since; then found by id.
     const std::size_t n = p.size();
@@ -97,6 +99,8 @@ void NeighbourList::carryHistory(const ParticleStore& p,
         return kNone;
     };
     const bool hints = !hint_.empty() && oldHints.size() == oldHistory.size();
+    // each row's pairs are written by the thread that has the row
+#pragma omp parallel for schedule(static) num_threads(threads)
     for (std::size_t i = 0; i < n; ++i) {
         const std::uint32_t oi = oldIndex[i];
         if (oi == kNone) continue;
@@ -115,7 +119,7 @@ void NeighbourList::carryHistory(const ParticleStore& p,
     }
 }
 
-void NeighbourList::buildPairs(const ParticleStore& p, const std::vector<Vec3>& pos) {
+void NeighbourList::buildPairs(const ParticleStore& p, const std::vector<Vec3>& pos, int threads) {
     const std::size_t n = p.size();
     offset_.assign(n + 1, 0);
     rowWork_.assign(n + 1, 0);
@@ -192,47 +196,74 @@ void NeighbourList::buildPairs(const ParticleStore& p, const std::vector<Vec3>& 
             cellItems_[fill[cellOfParticle[i]]++] = i;
     }
 
-    for (std::size_t i = 0; i < n; ++i) {
-        const Vec3& xi = pos[i];
-        const double ri = p.radius[i];
-        std::uint64_t touching = 0;
-        for (int L = level_[i]; L < nLevels; ++L) {
-            const Level& lv = levels[L];
-            if (lv.count == 0) continue;
-            const double reach = ri + lv.rMax + skin_;
-            const long x0 =
-                std::max(0L, static_cast<long>(std::floor((xi.x() - reach - lo.x()) / lv.h)));
-            const long x1 = std::min(
-                lv.nx - 1, static_cast<long>(std::floor((xi.x() + reach - lo.x()) / lv.h)));
-            const long y0 =
-                std::max(0L, static_cast<long>(std::floor((xi.y() - reach - lo.y()) / lv.h)));
-            const long y1 = std::min(
-                lv.ny - 1, static_cast<long>(std::floor((xi.y() + reach - lo.y()) / lv.h)));
-            const long z0 =
-                std::max(0L, static_cast<long>(std::floor((xi.z() - reach - lo.z()) / lv.h)));
-            const long z1 = std::min(
-                lv.nz - 1, static_cast<long>(std::floor((xi.z() + reach - lo.z()) / lv.h)));
-            const bool sameLevel = (L == level_[i]);
-            for (long cz = z0; cz <= z1; ++cz)
-                for (long cy = y0; cy <= y1; ++cy)
-                    for (long cx = x0; cx <= x1; ++cx) {
-                        const std::size_t c =
-                            lv.cellBase + static_cast<std::size_t>((cz * lv.ny + cy) * lv.nx + cx);
-                        for (std::uint32_t k = cellStart_[c]; k < cellStart_[c + 1]; ++k) {
-                            const std::uint32_t j = cellItems_[k];
-                            if (sameLevel && j <= i) continue;
-                            const double rs = ri + p.radius[j], cut = rs + skin_;
-                            const double d2 = (pos[j] - xi).squaredNorm();
-                            if (d2 < cut * cut) {
-                                neighbour_.push_back(j);
-                                touching += d2 < rs * rs;
+    // The search, each thread over one contiguous range of rows into its own list; a row's
+    // count goes into offset_[i + 1] and its touching pairs into rowWork_[i + 1], summed after.
+    const int nt = std::max(1, std::min<int>(threads, static_cast<int>(n / 1024) + 1));
+    partNeighbours_.resize(static_cast<std::size_t>(nt));
+#pragma omp parallel num_threads(nt)
+    {
+        const auto t = static_cast<std::size_t>(omp_get_thread_num());
+        const std::size_t i0 = n * t / static_cast<std::size_t>(nt);
+        const std::size_t i1 = n * (t + 1) / static_cast<std::size_t>(nt);
+        std::vector<std::uint32_t>& out = partNeighbours_[t];
+        out.clear();
+        for (std::size_t i = i0; i < i1; ++i) {
+            const std::size_t before = out.size();
+            const Vec3& xi = pos[i];
+            const double ri = p.radius[i];
+            std::uint64_t touching = 0;
+            for (int L = level_[i]; L < nLevels; ++L) {
+                const Level& lv = levels[L];
+                if (lv.count == 0) continue;
+                const double reach = ri + lv.rMax + skin_;
+                const long x0 =
+                    std::max(0L, static_cast<long>(std::floor((xi.x() - reach - lo.x()) / lv.h)));
+                const long x1 = std::min(
+                    lv.nx - 1, static_cast<long>(std::floor((xi.x() + reach - lo.x()) / lv.h)));
+                const long y0 =
+                    std::max(0L, static_cast<long>(std::floor((xi.y() - reach - lo.y()) / lv.h)));
+                const long y1 = std::min(
+                    lv.ny - 1, static_cast<long>(std::floor((xi.y() + reach - lo.y()) / lv.h)));
+                const long z0 =
+                    std::max(0L, static_cast<long>(std::floor((xi.z() - reach - lo.z()) / lv.h)));
+                const long z1 = std::min(
+                    lv.nz - 1, static_cast<long>(std::floor((xi.z() + reach - lo.z()) / lv.h)));
+                const bool sameLevel = (L == level_[i]);
+                for (long cz = z0; cz <= z1; ++cz)
+                    for (long cy = y0; cy <= y1; ++cy)
+                        for (long cx = x0; cx <= x1; ++cx) {
+                            const std::size_t c = lv.cellBase + static_cast<std::size_t>(
+                                                                    (cz * lv.ny + cy) * lv.nx + cx);
+                            for (std::uint32_t k = cellStart_[c]; k < cellStart_[c + 1]; ++k) {
+                                const std::uint32_t j = cellItems_[k];
+                                if (sameLevel && j <= i) continue;
+                                const double rs = ri + p.radius[j], cut = rs + skin_;
+                                const double d2 = (pos[j] - xi).squaredNorm();
+                                if (d2 < cut * cut) {
+                                    out.push_back(j);
+                                    touching += d2 < rs * rs;
+                                }
                             }
                         }
-                    }
+            }
+            offset_[i + 1] = static_cast<std::uint32_t>(out.size() - before);
+            rowWork_[i + 1] = touching;
         }
-        offset_[i + 1] = static_cast<std::uint32_t>(neighbour_.size());
-        rowWork_[i + 1] = rowWork_[i] + (offset_[i + 1] - offset_[i]) + kTouchWork * touching;
     }
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint32_t count = offset_[i + 1];
+        offset_[i + 1] = offset_[i] + count;
+        rowWork_[i + 1] = rowWork_[i] + count + kTouchWork * rowWork_[i + 1];
+    }
+    neighbour_.resize(offset_[n]);
+#pragma omp parallel for schedule(static, 1) num_threads(nt)
+    for (int t = 0; t < nt; ++t) {
+        const std::size_t i0 = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
+        std::copy(partNeighbours_[static_cast<std::size_t>(t)].begin(),
+                  partNeighbours_[static_cast<std::size_t>(t)].end(),
+                  neighbour_.begin() + offset_[i0]);
+    }
+
     cutBlocks(n);
 }
 

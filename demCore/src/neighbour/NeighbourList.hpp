@@ -39,11 +39,14 @@ struct RowBlock {
 class NeighbourList {
   public:
     /// Builds pairs closer than ri + rj + skin from the current positions; history of pairs that
-    /// carried state (a non-zero spring) is kept.
-    void build(const ParticleStore& p, double skin);
+    /// carried state (a non-zero spring) is kept. The search and the carrying of history run on
+    /// `threads` threads, each over a contiguous range of rows: the list is the same for any
+    /// number of them.
+    void build(const ParticleStore& p, double skin, int threads = 1);
 
     /// Builds from given reference positions (restart: reproduces the list a run had).
-    void buildFrom(const ParticleStore& p, const std::vector<Vec3>& refPositions, double skin);
+    void buildFrom(const ParticleStore& p, const std::vector<Vec3>& refPositions, double skin,
+                   int threads = 1);
 
     /// True when some particle moved more than half the skin since the last build. Checked on
     /// `threads` OpenMP threads: it reads every position each step, and a serial pass there
@@ -97,14 +100,14 @@ class NeighbourList {
                          const std::vector<NarrowPhaseHint>& hints = {});
 
   private:
-    void buildPairs(const ParticleStore& p, const std::vector<Vec3>& pos);
+    void buildPairs(const ParticleStore& p, const std::vector<Vec3>& pos, int threads);
     void cutBlocks(std::size_t rows);
     /// Moves the history of pairs of the old list onto the same pairs of the new one.
     void carryHistory(const ParticleStore& p, const std::vector<std::uint32_t>& oldOffset,
                       const std::vector<std::uint32_t>& oldNeighbour,
                       const std::vector<ContactHistory>& oldHistory,
                       const std::vector<NarrowPhaseHint>& oldHints,
-                      const std::vector<ParticleId>& oldIds);
+                      const std::vector<ParticleId>& oldIds, int threads);
 
     std::vector<std::uint32_t> offset_;
     std::vector<std::uint32_t> neighbour_;
@@ -122,6 +125,7 @@ class NeighbourList {
     // scratch kept between builds so a rebuild allocates nothing once warm
     std::vector<int> level_;
     std::vector<std::uint32_t> cellStart_, cellItems_;
+    std::vector<std::vector<std::uint32_t>> partNeighbours_; ///< per thread, during a build
 };
 
 } // namespace dem

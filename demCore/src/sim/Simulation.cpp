@@ -124,7 +124,7 @@ void Simulation::computeForces() {
             sortByCell();
             lastSortStep_ = now;
         }
-        nlist_.build(p, skin);
+        nlist_.build(p, skin, nThreads_);
         wallList_.build(p, walls, skin, nThreads_);
         forceRebuild_ = false;
     } else {

@@ -114,8 +114,8 @@ void Simulation::wallContacts() {
                 if (wallRecords_)
                     tl.counter.book(f,
                                     {static_cast<std::uint32_t>(i),
-                                     -1 - static_cast<std::int32_t>(w), armI, Vec3::Zero(),
-                                     f.force, f.normalDamping, f.tangentialDamping, f.friction,
+                                     -1 - static_cast<std::int32_t>(w), armI, Vec3::Zero(), f.force,
+                                     f.normalDamping, f.tangentialDamping, f.friction,
                                      f.rollingTorque},
                                     t.normal, t.overlap, t.facet >= 0 ? t.facet : t.element);
             }
@@ -140,8 +140,7 @@ void Simulation::wallContacts() {
         auto touchesOf = [&](const Wall& wall, const WallCandidate& wc) {
             return wc.nElements >= 0
                        ? wall.touchesAmong(p, wc.particle, elements + wc.firstElement,
-                                           static_cast<std::size_t>(wc.nElements), wc.seenAt,
-                                           touch)
+                                           static_cast<std::size_t>(wc.nElements), wc.seenAt, touch)
                        : wall.touchesOf(p, wc.particle, touch);
         };
 #pragma omp for schedule(static)

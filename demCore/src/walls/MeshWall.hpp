@@ -34,8 +34,8 @@ class MeshWall final : public Wall {
                           std::vector<NearElement>& near, Vec3& seenAt) const override;
     /// A triangle farther from where the particle was than it has moved since, plus its radius,
     /// is out of reach: most candidates' lists shrink to nothing without a distance computed.
-    int touchesAmong(const ParticleStore& p, std::size_t i, const NearElement* first,
-                     std::size_t n, const Vec3& seenAt, WallTouch* out) const override;
+    int touchesAmong(const ParticleStore& p, std::size_t i, const NearElement* first, std::size_t n,
+                     const Vec3& seenAt, WallTouch* out) const override;
 
     const TriangleMesh& mesh() const { return mesh_; }
     /// Where a point of the reference geometry is now.

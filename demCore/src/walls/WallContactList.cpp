@@ -6,8 +6,7 @@
 
 namespace dem {
 
-void WallContactList::build(const ParticleStore& p, const Walls& walls, double skin,
-                            int nThreads) {
+void WallContactList::build(const ParticleStore& p, const Walls& walls, double skin, int nThreads) {
     std::vector<SavedWallContact> old = saveContacts();
     skin_ = skin;
     anyMoving_ =
@@ -77,11 +76,9 @@ void WallContactList::searchMoving(const ParticleStore& p, const Walls& walls) {
         for (std::size_t w = 0; w < walls.size(); ++w) {
             const auto wi = static_cast<std::int32_t>(w);
             const WallCandidate* old = nullptr;
-            while (c < cand_.size() &&
-                   std::tie(cand_[c].particle, cand_[c].wall) < std::tie(i, wi))
+            while (c < cand_.size() && std::tie(cand_[c].particle, cand_[c].wall) < std::tie(i, wi))
                 ++c;
-            if (c < cand_.size() && cand_[c].particle == i && cand_[c].wall == wi)
-                old = &cand_[c];
+            if (c < cand_.size() && cand_[c].particle == i && cand_[c].wall == wi) old = &cand_[c];
             if (!walls[w]->shapeMoves()) {
                 if (old) scratch_.push_back(*old); // its element list stays where it is
                 continue;
