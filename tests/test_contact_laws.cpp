@@ -266,7 +266,10 @@ TEST(TangentialCap, SpringOnlyCapsTheSpringAndAddsTheDashpotWhileSticking) {
         b.vx[0] = g.vRel.x(), b.vy[0] = g.vRel.y(), b.vz[0] = g.vRel.z();
         b.sx[0] = xi0.x(), b.sy[0] = xi0.y(), b.sz[0] = xi0.z();
         // spring kn*overlap chosen so that the lane's Fn is 2 (no normal dashpot: vn = 0)
-        springDashpotLane(b, 0, 2.0, 0.0, 0.0, kt, ct, 0.5 * fnLimit, dt, springOnly);
+        if (springOnly)
+            springDashpotLane<true>(b, 0, 2.0, 0.0, 0.0, kt, ct, 0.5 * fnLimit, dt);
+        else
+            springDashpotLane<false>(b, 0, 2.0, 0.0, 0.0, kt, ct, 0.5 * fnLimit, dt);
         EXPECT_NEAR(b.fx[0], f.force.x(), 1e-14) << springOnly;
         EXPECT_NEAR(b.fy[0], f.force.y(), 1e-14) << springOnly;
         EXPECT_NEAR(b.sx[0], xi.x(), 1e-18) << springOnly;

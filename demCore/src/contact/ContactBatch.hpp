@@ -51,10 +51,12 @@ struct SphereContactBatch {
 ///   spring: the normal spring force (kn * overlap for the linear law); cn: the normal dashpot
 ///   coefficient; elastic: the normal spring's energy; kt, ct: tangential stiffness and damping;
 ///   mu: friction coefficient; capSpringOnly: the Coulomb limit caps the spring part alone
-///   (LIGGGHTS' compatibility setting, CommonContactParams).
+///   (LIGGGHTS' compatibility setting, CommonContactParams); a template argument, as a run-time
+///   flag keeps GCC from vectorising the lanes.
+template <bool capSpringOnly = false>
 DEM_ALWAYS_INLINE double springDashpotLane(SphereContactBatch& b, unsigned c, double spring,
                                            double cn, double elastic, double kt, double ct,
-                                           double mu, double dt, bool capSpringOnly = false) {
+                                           double mu, double dt) {
     const double nx = b.nx[c], ny = b.ny[c], nz = b.nz[c];
     const double vn = b.vx[c] * nx + b.vy[c] * ny + b.vz[c] * nz; // < 0 while approaching
     const double fn0 = spring - cn * vn;
@@ -81,8 +83,8 @@ DEM_ALWAYS_INLINE double springDashpotLane(SphereContactBatch& b, unsigned c, do
 
     const double ftx = -kt * sx - ct * tvx, fty = -kt * sy - ct * tvy, ftz = -kt * sz - ct * tvz;
     // the part the limit caps: all of it, or (LIGGGHTS) the spring alone
-    const double cx = capSpringOnly ? -kt * sx : ftx, cy = capSpringOnly ? -kt * sy : fty,
-                 cz = capSpringOnly ? -kt * sz : ftz;
+    double cx = ftx, cy = fty, cz = ftz;
+    if constexpr (capSpringOnly) cx = -kt * sx, cy = -kt * sy, cz = -kt * sz;
     const double trialSq = cx * cx + cy * cy + cz * cz;
     const double limit = mu * fn;
     const bool slide = quietGreater(trialSq, limit * limit);
@@ -91,8 +93,10 @@ DEM_ALWAYS_INLINE double springDashpotLane(SphereContactBatch& b, unsigned c, do
     const bool stiff = quietGreater(kt, 0.0);
     const double toSpring0 = -1.0 / (stiff ? kt : 1.0);
     const double toSpring = stiff ? toSpring0 : 0.0;
-    const double Fx = slide ? cx * cap0 : ftx, Fy = slide ? cy * cap0 : fty,
-                 Fz = slide ? cz * cap0 : ftz;
+    const double cap = slide ? cap0 : 1.0;
+    double Fx = ftx * cap, Fy = fty * cap, Fz = ftz * cap;
+    if constexpr (capSpringOnly)
+        Fx = slide ? cx * cap0 : ftx, Fy = slide ? cy * cap0 : fty, Fz = slide ? cz * cap0 : ftz;
     sx = slide ? Fx * toSpring : sx;
     sy = slide ? Fy * toSpring : sy;
     sz = slide ? Fz * toSpring : sz;

@@ -8,6 +8,7 @@
 #include "sim/BatchedSphereSweep.hpp"
 
 #include <cmath>
+#include <type_traits>
 
 namespace dem {
 
@@ -63,17 +64,23 @@ DEM_ALWAYS_INLINE ContactForce HertzMindlin::compute(const ContactGeometry& g, C
 DEM_ALWAYS_INLINE void HertzMindlin::computeBatch(SphereContactBatch& b, double dt) const {
     const double k43E = 4.0 / 3.0 * p_.effYoungs, k8G = 8.0 * p_.effShear;
     const double alpha = alpha_, ctPerCn = ctPerCn_, mu = p_.common.friction;
-    const bool springOnly = p_.common.capSpringOnly;
     alignas(64) double fn[SphereContactBatch::kLanes];
+    // the cap as a compile-time choice: the lanes then vectorise
+    auto lanes = [&](auto springOnly) {
 #pragma omp simd
-    for (unsigned c = 0; c < b.n; ++c) {
-        const double d = b.overlap[c];
-        const double sqrtRd = std::sqrt(b.effRadius[c] * d);
-        const double spring = k43E * sqrtRd * d;
-        const double cn = alpha * std::sqrt(b.effMass[c] * k43E * sqrtRd);
-        fn[c] = springDashpotLane(b, c, spring, cn, 0.4 * spring * d, k8G * sqrtRd, ctPerCn * cn,
-                                  mu, dt, springOnly);
-    }
+        for (unsigned c = 0; c < b.n; ++c) {
+            const double d = b.overlap[c];
+            const double sqrtRd = std::sqrt(b.effRadius[c] * d);
+            const double spring = k43E * sqrtRd * d;
+            const double cn = alpha * std::sqrt(b.effMass[c] * k43E * sqrtRd);
+            fn[c] = springDashpotLane<decltype(springOnly)::value>(
+                b, c, spring, cn, 0.4 * spring * d, k8G * sqrtRd, ctPerCn * cn, mu, dt);
+        }
+    };
+    if (p_.common.capSpringOnly)
+        lanes(std::true_type{});
+    else
+        lanes(std::false_type{});
     b.rolling = false;
     if (p_.common.rollingFriction > 0.0) rollingResistanceLanes(b, fn, p_.common.rollingFriction);
 }

@@ -8,6 +8,7 @@
 #include "sim/BatchedSphereSweep.hpp"
 
 #include <cmath>
+#include <type_traits>
 
 namespace dem {
 
@@ -79,15 +80,22 @@ DEM_ALWAYS_INLINE ContactForce LinearSpringDashpot::compute(const ContactGeometr
 DEM_ALWAYS_INLINE void LinearSpringDashpot::computeBatch(SphereContactBatch& b, double dt) const {
     const double kn = p_.kn, kt = kt_, cn = cnPerRootMass_, ct = ctPerRootMass_;
     const double mu = p_.common.friction;
-    const bool springOnly = p_.common.capSpringOnly;
     alignas(64) double fn[SphereContactBatch::kLanes];
+    // the cap as a compile-time choice: the lanes then vectorise
+    auto lanes = [&](auto springOnly) {
 #pragma omp simd
-    for (unsigned c = 0; c < b.n; ++c) {
-        const double rootMass = std::sqrt(b.effMass[c]);
-        const double spring = kn * b.overlap[c];
-        fn[c] = springDashpotLane(b, c, spring, cn * rootMass, 0.5 * spring * b.overlap[c], kt,
-                                  ct * rootMass, mu, dt, springOnly);
-    }
+        for (unsigned c = 0; c < b.n; ++c) {
+            const double rootMass = std::sqrt(b.effMass[c]);
+            const double spring = kn * b.overlap[c];
+            fn[c] = springDashpotLane<decltype(springOnly)::value>(
+                b, c, spring, cn * rootMass, 0.5 * spring * b.overlap[c], kt, ct * rootMass, mu,
+                dt);
+        }
+    };
+    if (p_.common.capSpringOnly)
+        lanes(std::true_type{});
+    else
+        lanes(std::false_type{});
     b.rolling = false;
     if (p_.common.rollingFriction > 0.0) rollingResistanceLanes(b, fn, p_.common.rollingFriction);
 }
