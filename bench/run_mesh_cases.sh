@@ -44,7 +44,7 @@ for c in ballMill hopper vibratingScreen; do
         done
     done
     for b in old new; do printf "%-16s %-6s %s\n" "$c" "$b" "${all[$b]}"; done
-    same=$(/usr/bin/python3 "$ROOT/tools/compareOutputs.py" "$WORK/old/$c" "$WORK/new/$c" | tail -1)
+    same=$( { /usr/bin/python3 "$ROOT/tools/compareOutputs.py" "$WORK/old/$c" "$WORK/new/$c" || true; } | tail -1)
     awk -v c="$c" -v o="${best[old]}" -v n="${best[new]}" -v s="$same" \
         'BEGIN {printf "%-16s speed-up %.2fx (fastest runs); outputs: %s\n", c, o / n, s}'
     unset best all
