@@ -205,7 +205,8 @@ void NeighbourList::buildPairs(const ParticleStore& p, const std::vector<Vec3>& 
         const auto t = static_cast<std::size_t>(omp_get_thread_num());
         const std::size_t i0 = n * t / static_cast<std::size_t>(nt);
         const std::size_t i1 = n * (t + 1) / static_cast<std::size_t>(nt);
-        std::vector<std::uint32_t>& out = partNeighbours_[t];
+        // one thread fills the list itself (no second copy of it in memory)
+        std::vector<std::uint32_t>& out = nt == 1 ? neighbour_ : partNeighbours_[t];
         out.clear();
         for (std::size_t i = i0; i < i1; ++i) {
             const std::size_t before = out.size();
@@ -254,6 +255,10 @@ void NeighbourList::buildPairs(const ParticleStore& p, const std::vector<Vec3>& 
         const std::uint32_t count = offset_[i + 1];
         offset_[i + 1] = offset_[i] + count;
         rowWork_[i + 1] = rowWork_[i] + count + kTouchWork * rowWork_[i + 1];
+    }
+    if (nt == 1) {
+        cutBlocks(n);
+        return;
     }
     neighbour_.resize(offset_[n]);
 #pragma omp parallel for schedule(static, 1) num_threads(nt)
