@@ -114,3 +114,40 @@ TEST(NeighbourList, RebuildTriggeredByHalfSkinDisplacement) {
     p.x[3].x() += 0.00002;
     EXPECT_TRUE(nl.needsRebuild(p));
 }
+
+// The rebuild on several threads (each a contiguous range of rows) gives the one-thread list:
+// the same offsets, neighbours and expected work, and the history carried onto the same pairs.
+TEST(NeighbourList, ThreadedRebuildGivesTheOneThreadList) {
+    ParticleStore p = randomCloud(6000, 0.001, 0.003, 0.06, 9);
+    NeighbourList one, three;
+    one.build(p, 0.0005, 1);
+    three.build(p, 0.0005, 3);
+    ASSERT_GT(one.nPairs(), 5000u);
+    // tag every pair by its ids, in both lists alike
+    for (NeighbourList* nl : {&one, &three}) {
+        const auto& off = nl->offsets();
+        for (std::size_t i = 0; i + 1 < off.size(); ++i)
+            for (auto k = off[i]; k < off[i + 1]; ++k)
+                nl->history()[k].tangentialSpring =
+                    Vec3(static_cast<double>(p.id[i]),
+                         static_cast<double>(p.id[nl->neighbours()[k]]), 1.0);
+    }
+    // move the particles a little and rebuild both: the history must follow in both alike
+    std::mt19937_64 rng(4);
+    std::normal_distribution<double> nd(0, 0.0002);
+    for (Vec3& x : p.x)
+        x += Vec3(nd(rng), nd(rng), nd(rng));
+    one.build(p, 0.0005, 1);
+    three.build(p, 0.0005, 3);
+    EXPECT_EQ(one.offsets(), three.offsets());
+    EXPECT_EQ(one.neighbours(), three.neighbours());
+    EXPECT_EQ(one.rowWork(), three.rowWork());
+    ASSERT_EQ(one.history().size(), three.history().size());
+    std::size_t carried = 0;
+    for (std::size_t k = 0; k < one.history().size(); ++k) {
+        EXPECT_EQ(one.history()[k].tangentialSpring, three.history()[k].tangentialSpring);
+        carried += one.history()[k].carriesState();
+    }
+    EXPECT_GT(carried, 3000u);
+    EXPECT_EQ(listPairs(three), brutePairs(p, 0.0005));
+}
