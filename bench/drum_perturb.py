@@ -1,14 +1,15 @@
 #!/usr/bin/python3
 """Repeated drum runs: a copy of a run_drum_compare.sh work folder with every grain of the start
-moved by up to 1e-8 m in x and z (seeded), the same in both codes.
+moved by up to AMP m (default 1e-5) in x, y and z (seeded), the same in both codes.
 
-    bench/drum_perturb.py SRC_WORK DST_WORK SEED
+    bench/drum_perturb.py SRC_WORK DST_WORK SEED [AMP]
 
 Then run `liggghts -in in.drum` in DST_WORK/liggghts and `demRun .` in DST_WORK/dem (the start
 is a lattice, and serial runs from one start are identical: the spread of repeated runs needs
 starts that differ)."""
 import sys, random, shutil, os
 src, dst, seed = sys.argv[1], sys.argv[2], int(sys.argv[3])
+amp = float(sys.argv[4]) if len(sys.argv) > 4 else 1e-5
 shutil.rmtree(dst, ignore_errors=True)
 os.makedirs(dst)
 for d in ("dem", "liggghts"):
@@ -16,7 +17,7 @@ for d in ("dem", "liggghts"):
 shutil.copy(os.path.join(src, "drum.stl"), dst)
 rng = random.Random(seed)
 n = 13080
-dx = [(rng.uniform(-1e-8, 1e-8), rng.uniform(-1e-8, 1e-8)) for _ in range(n)]
+dx = [tuple(rng.uniform(-amp, amp) for _ in range(3)) for _ in range(n)]
 # DEMFoam: x y z d
 p = os.path.join(dst, "dem", "particles.txt")
 lines = open(p).read().splitlines()
@@ -25,7 +26,7 @@ for l in lines:
     if l.startswith("#") or not l.strip():
         out.append(l); continue
     x, y, z, d = l.split()
-    out.append("%.12e %s %.12e %s" % (float(x) + dx[k][0], y, float(z) + dx[k][1], d)); k += 1
+    out.append("%.12e %.12e %.12e %s" % (float(x) + dx[k][0], float(y) + dx[k][1], float(z) + dx[k][2], d)); k += 1
 open(p, "w").write("\n".join(out) + "\n")
 assert k == n
 # LIGGGHTS: id type d rho x y z
@@ -36,7 +37,9 @@ for l in lines:
     f = l.split()
     if atoms and len(f) == 7:
         i = int(f[0]) - 1
-        f[4] = "%.12e" % (float(f[4]) + dx[i][0]); f[6] = "%.12e" % (float(f[6]) + dx[i][1]); k += 1
+        for a in range(3):
+            f[4 + a] = "%.12e" % (float(f[4 + a]) + dx[i][a])
+        k += 1
         out.append(" ".join(f)); continue
     if l.strip() == "Atoms": atoms = True
     out.append(l)

@@ -24,7 +24,12 @@ The problem
   x = z = 0, closed by two end caps, turning at +30 rpm about +y (right-handed: the wall at
   x = -R moves up, so the charge is lifted on the -x side). 13,080 glass spheres of 3 mm,
   density 2500, at rest on a simple-cubic lattice of spacing 3.05 mm (the lattice points whose
-  spheres keep a gap of GAP from the shell's flat facets and from the caps, lowest first).
+  spheres keep a gap of GAP from the shell's flat facets and from the caps, lowest first), each
+  moved by up to JITTER = 1e-5 m along x, y and z (seeded; --jitter). Without it the 16 planes
+  of the lattice along y never touch each other (3.05 mm apart) and no force has a y component,
+  so a code that keeps that symmetry exactly (DEMFoam does) runs 16 two-dimensional layers while
+  one whose round-off breaks it (LIGGGHTS) runs a three-dimensional charge: the two then reach
+  different steady states (20 against 32 degrees) from the same equations.
   Gravity -9.81 m/s^2 along z. dt = 5e-6 s, neighbour skin 0.6 mm.
 
 Contact law (both codes, grain-grain and grain-wall): linear spring-dashpot,
@@ -43,6 +48,7 @@ Contact law (both codes, grain-grain and grain-wall): linear spring-dashpot,
 import argparse
 import json
 import math
+import random
 import os
 import re
 import shutil
@@ -59,6 +65,7 @@ N = 13080            # spheres
 D = 3.0e-3           # diameter (m)
 RHO = 2500.0         # density (kg/m^3)
 SPACING = 3.05e-3    # simple-cubic lattice spacing (m)
+JITTER = 1e-5        # each site moved by up to this along each axis (m): breaks the symmetry
 GAP = SPACING - D    # gap of the lattice spheres to the walls (m): as between neighbours
 GRAVITY = -9.81      # along z (m/s^2)
 KN = 1.0e4           # normal stiffness (N/m), all pairs
@@ -99,7 +106,7 @@ def sphere_mass(d, rho):
     return rho * math.pi / 6.0 * d ** 3
 
 
-def lattice():
+def lattice(jitter=JITTER):
     """The N lowest sites of the simple-cubic lattice inside the drum. Sites: x = i a, z = zmin +
     k a (zmin = the lowest allowed centre below the axis), y centred on L/2. A site is kept when
     its sphere is at least GAP from the caps and from the flat facets of the 96-gon (whose
@@ -129,7 +136,11 @@ def lattice():
         layer.sort()
         sites.extend(p for (_, _, _, p) in layer)
         k += 1
-    return sites[:N], ys, rho_max
+    sites = sites[:N]
+    if jitter > 0.0:
+        rng = random.Random(21)
+        sites = [tuple(c + rng.uniform(-jitter, jitter) for c in p) for p in sites]
+    return sites, ys, rho_max
 
 
 def stl_triangles():
@@ -298,6 +309,8 @@ def main():
     ap.add_argument("--check-steps", type=int, default=2000)
     ap.add_argument("--check-every", type=int, default=100)
     ap.add_argument("--wall", choices=["mesh", "cylinder"], default="mesh")
+    ap.add_argument("--jitter", type=float, default=JITTER,
+                    help="largest move of a lattice site along each axis (m); 0: the bare lattice")
     ap.add_argument("--tangential-cap", default="",
                     help="DEMFoam linearSpringDashpot 'tangentialCap' (left out when empty)")
     args = ap.parse_args()
@@ -316,7 +329,7 @@ def main():
     omega = 2.0 * math.pi * RPM / 60.0
     period = 60.0 / RPM
 
-    parts, ys, rho_max = lattice()
+    parts, ys, rho_max = lattice(args.jitter)
     tris = stl_triangles()
 
     out = os.path.abspath(args.out)
@@ -350,7 +363,7 @@ def main():
         f.write(lig_data(parts))
 
     # ---- summary -----------------------------------------------------------------------
-    zs = sorted(set(p[2] for p in parts))
+    zs = sorted(set(p[2] for p in lattice(0.0)[0]))  # the layers of the bare lattice
     solid = N * math.pi / 6 * D ** 3
     lines = [
         "rotating drum (issue 21), DEMFoam wall: %s%s" % (args.wall,
@@ -362,7 +375,7 @@ def main():
         "wall at x = -R moves up" % (RPM, omega, period),
         "grains %d x %g m, density %g, mass %.6g kg, solid volume %.6g m^3 = %.2f %% of the drum"
         % (N, D, RHO, m, solid, 100 * solid / (math.pi * R * R * L)),
-        "start at rest: simple-cubic lattice, spacing %g m, %d sites along y (%.6g..%.6g), %d layers "
+        "start at rest: simple-cubic lattice, each site moved by up to " + repr(args.jitter) + " m, spacing %g m, %d sites along y (%.6g..%.6g), %d layers "
         "from z = %.6g to %.6g m; sphere-wall gap >= %g m (to the facets, at R cos(pi/%d) = %.6g)"
         % (SPACING, len(ys), ys[0], ys[-1], len(zs), zs[0], zs[-1], GAP, SEGMENTS,
            R * math.cos(math.pi / SEGMENTS)),
