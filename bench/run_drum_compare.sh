@@ -101,42 +101,10 @@ if (( LIGGGHTS_NP > 1 )); then
 else
     LIG_CMD=("$LIGGGHTS")
 fi
-if [[ ! -x $DEMRUN ]]; then
-    echo "building demRun ..."
-    cmake --build "$ROOT/build" -j2 --target demRun >/dev/null || die "cannot build $DEMRUN"
-fi
-
-# --- wait for an idle machine (as run_liggghts_compare.sh) ---------------------------------
-busy_procs() {   # processes (not ours) above LOAD_MAX_CPU % in one top sample
-    top -bn2 -d 1 -w 200 | awk -v lim="$LOAD_MAX_CPU" '
-        /^top -/ {n++} n==2 && $1 ~ /^[0-9]+$/ && $9+0 > lim && $12 != "top" {print $1, $9"%", $12}'
-}
-if [[ ${SKIP_LOAD_CHECK:-0} != 1 ]]; then
-    waited=0
-    while :; do
-        b=$(busy_procs || true)
-        [[ -z $b ]] && break
-        if (( waited >= LOAD_WAIT )); then
-            echo "WARNING: still busy after ${waited}s, measuring anyway:" >&2; echo "$b" >&2; break
-        fi
-        echo "machine busy (pid %cpu command):"; echo "$b"; echo "  re-checking in ${LOAD_POLL}s (waited ${waited}s)"
-        sleep "$LOAD_POLL"; waited=$((waited + LOAD_POLL))
-    done
-fi
-
-rss_kb() { awk -F: '/Maximum resident set size/ {gsub(/ /,"",$2); print $2}' "$1"; }
-own_cpu_s() { awk -F: '/User time|System time/ {s += $2} END {printf "%.2f", s}' "$1"; }
-loop_time() { awk '/^Loop time of/ {print $4; exit}' "$1"; }
-stat_now() {   # wall seconds, busy jiffies of all CPUs, steal jiffies
-    local t; t=$(date +%s.%N)
-    awk -v t="$t" '/^cpu / {print t, $2+$3+$4+$7+$8, $9; exit}' /proc/stat
-}
-# other_load BEFORE AFTER TIMEFILE: cores busy with other work during the run, and steal
-other_load() {
-    local own; own=$(own_cpu_s "$3")
-    awk -v a="$1" -v b="$2" -v own="$own" 'BEGIN {split(a, x); split(b, y); w = y[1] - x[1];
-        printf "%.2f %.2f", ((y[2] - x[2]) / 100 - own) / w, (y[3] - x[3]) / 100 / w}'
-}
+# build if needed, wait for an idle machine, and the measuring helpers (bench/measure.sh)
+source "$HERE/measure.sh"
+ensure_demrun
+wait_for_idle
 
 mkdir -p "$WORK"
 echo "== rotating drum, $STEPS steps (samples every $SAMPLE from step $WARMUP), wall $WALL${TANGENTIAL:+, tangentialCap $TANGENTIAL}, $REPEAT repeat(s), in $WORK"

@@ -67,45 +67,10 @@ die() { echo "run_liggghts_compare: $*" >&2; exit 1; }
 command -v "$LIGGGHTS" >/dev/null || die "no '$LIGGGHTS' executable (apt-get install -y liggghts)"
 [[ -x /usr/bin/time ]] || die "no /usr/bin/time (apt-get install -y time)"
 command -v python3 >/dev/null || die "no python3"
-if [[ ! -x $DEMRUN ]]; then
-    echo "building demRun ..."
-    cmake --build "$ROOT/build" -j2 --target demRun >/dev/null || die "cannot build $DEMRUN"
-fi
-
-# --- wait for an idle machine ---------------------------------------------------------------
-busy_procs() {   # processes (not ours) above LOAD_MAX_CPU % in one top sample
-    top -bn2 -d 1 -w 200 | awk -v lim="$LOAD_MAX_CPU" -v me=$$ '
-        /^top -/ {n++} n==2 && $1 ~ /^[0-9]+$/ && $9+0 > lim && $12 != "top" {print $1, $9"%", $12}'
-}
-if [[ ${SKIP_LOAD_CHECK:-0} != 1 ]]; then
-    waited=0
-    while :; do
-        b=$(busy_procs || true)
-        [[ -z $b ]] && break
-        if (( waited >= LOAD_WAIT )); then
-            echo "WARNING: still busy after ${waited}s, measuring anyway:" >&2; echo "$b" >&2; break
-        fi
-        echo "machine busy (pid %cpu command):"; echo "$b"; echo "  re-checking in ${LOAD_POLL}s (waited ${waited}s)"
-        sleep "$LOAD_POLL"; waited=$((waited + LOAD_POLL))
-    done
-fi
-
-rss_kb() { awk -F: '/Maximum resident set size/ {gsub(/ /,"",$2); print $2}' "$1"; }
-own_cpu_s() { awk -F: '/User time|System time/ {s += $2} END {printf "%.2f", s}' "$1"; }
-loop_time() {  # k-th "Loop time of X" in a LIGGGHTS screen output
-    awk -v k="$2" '/^Loop time of/ {c++; if (c==k) print $4}' "$1"
-}
-stat_now() {   # wall seconds, busy jiffies of all CPUs, steal jiffies
-    local t; t=$(date +%s.%N)
-    awk -v t="$t" '/^cpu / {print t, $2+$3+$4+$7+$8, $9; exit}' /proc/stat
-}
-# other_load BEFORE AFTER TIMEFILE: average number of cores busy with other work during the run,
-# and the hypervisor steal in cores (both from /proc/stat, USER_HZ = 100)
-other_load() {
-    local own; own=$(own_cpu_s "$3")
-    awk -v a="$1" -v b="$2" -v own="$own" 'BEGIN {split(a, x); split(b, y); w = y[1] - x[1];
-        printf "%.2f %.2f", ((y[2] - x[2]) / 100 - own) / w, (y[3] - x[3]) / 100 / w}'
-}
+# build if needed, wait for an idle machine, and the measuring helpers (bench/measure.sh)
+source "$HERE/measure.sh"
+ensure_demrun
+wait_for_idle
 
 # run_pair DIR SETTLE TIMED N REPEATS: runs both codes REPEATS times (interleaved) on the problem
 # in DIR; sets the space-separated lists LIG_SETTLE LIG_TIMED DEM_SETTLE DEM_TIMED LOADS and
