@@ -26,7 +26,7 @@ void MeshWall::moved(double t) {
 
 int MeshWall::touchesOf(const ParticleStore& p, std::size_t i, WallTouch* out,
                         double margin) const {
-    return touches(p, i, out, margin, nullptr, 0);
+    return touches(p, i, referenceCentre(p, i), out, margin, nullptr, 0);
 }
 
 int MeshWall::touchesAmong(const ParticleStore& p, std::size_t i, const NearElement* first,
@@ -42,7 +42,7 @@ int MeshWall::touchesAmong(const ParticleStore& p, std::size_t i, const NearElem
     for (std::size_t k = 0; k < n; ++k)
         if (first[k].distance < reach) near.push_back(first[k].element);
     if (near.empty()) return 0;
-    return touches(p, i, out, 0.0, near.data(), near.size());
+    return touches(p, i, c, out, 0.0, near.data(), near.size());
 }
 
 int MeshWall::candidateElements(const ParticleStore& p, std::size_t i, double margin,
@@ -70,10 +70,9 @@ int MeshWall::candidateElements(const ParticleStore& p, std::size_t i, double ma
     return 1;
 }
 
-int MeshWall::touches(const ParticleStore& p, std::size_t i, WallTouch* out, double margin,
-                      const std::int32_t* among, std::size_t nAmong) const {
+int MeshWall::touches(const ParticleStore& p, std::size_t i, const Vec3& c, WallTouch* out,
+                      double margin, const std::int32_t* among, std::size_t nAmong) const {
     const double r = p.radius[i];
-    const Vec3 c = referenceCentre(p, i);
     if (!p.isSphere(i) && !(margin > 0.0)) {
         // the true shape (a candidate search judges it by its bounding sphere, below)
         ContactBody body;

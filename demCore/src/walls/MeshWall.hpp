@@ -49,8 +49,9 @@ class MeshWall final : public Wall {
     Vec3 referenceCentre(const ParticleStore& p, std::size_t i) const {
         return motion_.origin + rotation_.transpose() * (p.x[i] - centre_);
     }
-    /// touchesOf, among the triangles [among, among + nAmong) or (among null) the whole mesh.
-    int touches(const ParticleStore& p, std::size_t i, WallTouch* out, double margin,
+    /// touchesOf for the particle centred at c (reference frame), among the triangles
+    /// [among, among + nAmong) or (among null) the whole mesh.
+    int touches(const ParticleStore& p, std::size_t i, const Vec3& c, WallTouch* out, double margin,
                 const std::int32_t* among, std::size_t nAmong) const;
     TriangleMesh mesh_;
     Mat3 rotation_ = Mat3::Identity(); ///< of the reference geometry, now
