@@ -71,7 +71,8 @@ TEST_F(DemPlot, ChosenColumnsLogScaleNamedOutput) {
     fs::create_directories(png);
     for (const std::string& args :
          {std::string("-x time -y kinetic total --logy"), std::string("-y 2 -y potential"),
-          std::string("-y kinetic contacts --layout separate")}) {
+          std::string("-y kinetic contacts --layout separate"),
+          std::string("-y kinetic total --logx --logy --layout separate")}) {
         const fs::path out = png / "p.png";
         fs::remove(out);
         ASSERT_EQ(sh(q(kDemPlot) + " " + q(dat.string()) + " " + args + " -o " + q(out.string()) +

@@ -12,6 +12,8 @@ std::unique_ptr<FunctionObject> makeTrackParticlesFunction(const std::string& na
                                                            const Dict& d);
 std::unique_ptr<FunctionObject> makeWallStressesFunction(const std::string& name, const Dict& d);
 std::unique_ptr<FunctionObject> makeRegionMassFunction(const std::string& name, const Dict& d);
+std::unique_ptr<FunctionObject> makeCollisionSpectraFunction(const std::string& name,
+                                                             const Dict& d);
 
 const std::vector<FunctionObjectType>& functionObjectTable() {
     static const std::vector<FunctionObjectType> table = {
@@ -21,6 +23,7 @@ const std::vector<FunctionObjectType>& functionObjectTable() {
         {"trackParticles", &makeTrackParticlesFunction},
         {"wallStresses", &makeWallStressesFunction},
         {"regionMass", &makeRegionMassFunction},
+        {"collisionSpectra", &makeCollisionSpectraFunction},
     };
     return table;
 }

@@ -28,7 +28,12 @@ void CollisionTracker::add(const std::vector<ContactEvent>& events, double t, do
             c.materialI = flip ? e.materialJ : e.materialI;
             c.materialJ = flip ? e.materialI : e.materialJ;
             c.start = t;
-            c.impactSpeed = std::max(0.0, -e.normalSpeed());
+            // the approach speed before the contact acted: the first step's closing half kick
+            // already took half of its normal force's impulse off it
+            const double undo =
+                e.effectiveMass > 0.0 ? 0.5 * dt * e.normalForce() / e.effectiveMass : 0.0;
+            c.impactSpeed = std::max(0.0, -e.normalSpeed() + undo);
+            c.effectiveMass = e.effectiveMass;
             c.tangentialSpeed = e.tangentialVelocity().norm();
             c.firstPoint = e.point;
         }

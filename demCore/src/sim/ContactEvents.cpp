@@ -37,10 +37,13 @@ void Simulation::publishContacts() {
             e.friction = r.friction;
             e.slip = rg.slip;
             if (r.j >= 0) {
+                const auto j = static_cast<std::size_t>(r.j);
                 e.j = r.j;
-                e.idJ = p.id[static_cast<std::size_t>(r.j)];
-                e.materialJ = p.type[static_cast<std::size_t>(r.j)];
+                e.idJ = p.id[j];
+                e.materialJ = p.type[j];
+                e.effectiveMass = p.mass[r.i] * p.mass[j] / (p.mass[r.i] + p.mass[j]);
             } else {
+                e.effectiveMass = p.mass[r.i];
                 e.wall = -1 - r.j;
                 e.facet = rg.facet;
                 e.materialJ = walls[static_cast<std::size_t>(e.wall)]->material();

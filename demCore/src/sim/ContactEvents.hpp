@@ -28,23 +28,25 @@ class Simulation;
 /// One contact of one step. i is the particle the force is reported on; j the other particle,
 /// or a wall (wall >= 0, j = -1).
 struct ContactEvent {
-    std::uint32_t i = 0;     ///< particle index in the store (this step's order)
-    std::int32_t j = -1;     ///< the other particle's index, or -1 for a wall
-    std::int32_t wall = -1;  ///< the wall's index (Simulation::walls), or -1 for a pair
-    std::int32_t facet = -1; ///< a wall's element or triangle the contact is booked on
-    ParticleId idI = 0;      ///< stable ids
-    ParticleId idJ = -1;     ///< -1 for a wall
+    std::uint32_t i = 0;              ///< particle index in the store (this step's order)
+    std::int32_t j = -1;              ///< the other particle's index, or -1 for a wall
+    std::int32_t wall = -1;           ///< the wall's index (Simulation::walls), or -1 for a pair
+    std::int32_t facet = -1;          ///< a wall's element or triangle the contact is booked on
+    ParticleId idI = 0;               ///< stable ids
+    ParticleId idJ = -1;              ///< -1 for a wall
     int materialI = 0, materialJ = 0; ///< materialJ: the wall's for a wall
     Vec3 point;                       ///< contact point (world), m
     Vec3 normal;                      ///< unit, from j (or the wall) into i
     double overlap = 0.0;             ///< m
     Vec3 force;                       ///< total contact force on i, N (j or the wall: minus it)
     Vec3 rollingTorque;               ///< rolling-resistance couple on i, N m
-    Vec3 velocity;       ///< i's surface velocity minus j's (or the wall's) at the point, m/s
+    Vec3 velocity;        ///< i's surface velocity minus j's (or the wall's) at the point, m/s
     Vec3 angularVelocity; ///< omega_i - omega_j (or the wall's), rad/s
     // the dissipative parts of the force (ContactForce), N
     Vec3 normalDamping, tangentialDamping, friction;
     double slip = 0.0; ///< spring energy released by sliding in the step, J
+    /// m_i m_j / (m_i + m_j), or m_i with a wall (kg): the mass of the relative motion
+    double effectiveMass = 0.0;
 
     /// Normal force, N (positive pushes i away from j).
     double normalForce() const { return force.dot(normal); }
@@ -74,7 +76,10 @@ struct Collision {
     int materialI = 0, materialJ = 0;
     double start = 0.0, end = 0.0; ///< times of its first and last step, s
     std::uint64_t steps = 0;
-    double impactSpeed = 0.0;     ///< normal approach speed at its first step, m/s (>= 0 closing)
+    /// normal approach speed at first touch, m/s (>= 0 closing): at the end of its first step,
+    /// with the half of that step's normal impulse that had acted taken back
+    double impactSpeed = 0.0;
+    double effectiveMass = 0.0;   ///< of the relative motion (ContactEvent::effectiveMass), kg
     double tangentialSpeed = 0.0; ///< |tangential relative velocity| at its first step, m/s
     double peakNormalForce = 0.0; ///< largest normal force of one step, N
     double normalImpulse = 0.0;   ///< sum over its steps of dt * normal force, N s
@@ -82,6 +87,9 @@ struct Collision {
     double normalDamping = 0.0, tangentialDamping = 0.0, friction = 0.0, rolling = 0.0;
     Vec3 firstPoint; ///< where it started
     double dissipated() const { return normalDamping + tangentialDamping + friction + rolling; }
+    /// The kinetic energy of the normal approach at first touch, 1/2 m* v_n^2 (J): what the
+    /// normal spring and dashpot take up by the deepest point of a collision.
+    double impactEnergy() const { return 0.5 * effectiveMass * impactSpeed * impactSpeed; }
 };
 
 /// What an analysis implements to watch the contacts. Every hook is optional.

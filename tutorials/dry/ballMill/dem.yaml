@@ -57,3 +57,6 @@ functions:
   power: {type: wallForces, interval: 0.01}
   energy: {type: energy, interval: 0.01}
   liner: {type: wallStresses, interval: 1.0}   # per-triangle stresses and wear energies
+  # collision energy spectra of ball-ball and ball-liner collisions once the charge has turned
+  # over (from 2 s): rates above E per second, and per-bin histograms
+  spectra: {type: collisionSpectra, interval: 1.0, timeStart: 2.0, energyRange: [1e-9, 1.0]}
