@@ -1,5 +1,7 @@
 #include "functions/CollisionSpectra.hpp"
 
+#include "functions/ContactKinds.hpp"
+
 #include "core/Error.hpp"
 #include "io/AtomicFile.hpp"
 #include "io/Dict.hpp"
@@ -43,30 +45,13 @@ void CollisionSpectraFunction::start(const Simulation& sim, const fs::path& case
     pending_ = false;
 }
 
-std::string CollisionSpectraFunction::kindName(const Simulation& sim, const Collision& c) {
-    auto material = [&](int m) {
-        return m >= 0 && static_cast<std::size_t>(m) < sim.materials.size()
-                   ? sim.materials[static_cast<std::size_t>(m)].name
-                   : "material" + std::to_string(m);
-    };
-    if (c.wall >= 0) {
-        const auto w = static_cast<std::size_t>(c.wall);
-        const std::string wall = w < sim.walls.size() ? sim.walls[w]->name() : std::to_string(w);
-        return material(c.materialI) + "-wall_" + wall;
-    }
-    const int a = std::min(c.materialI, c.materialJ), b = std::max(c.materialI, c.materialJ);
-    return material(a) + "-" + material(b);
-}
-
 CollisionSpectraFunction::Kind& CollisionSpectraFunction::kindOf(const Simulation& sim,
                                                                  const Collision& c) {
-    const auto key = c.wall >= 0 ? std::make_tuple(c.materialI, -1, c.wall)
-                                 : std::make_tuple(std::min(c.materialI, c.materialJ),
-                                                   std::max(c.materialI, c.materialJ), -1);
+    const ContactKindKey key = contactKindKey(c.materialI, c.materialJ, c.wall);
     auto [it, fresh] = kinds_.try_emplace(key);
     Kind& k = it->second;
     if (fresh) {
-        k.name = kindName(sim, c);
+        k.name = contactKindName(sim, key);
         for (int e = 0; e < kEnergies; ++e)
             k.spectrum.emplace_back(eMin_, eMax_, binsPerDecade_);
         k.series = openDat(caseDir_, startTime_, k.name + ".dat",

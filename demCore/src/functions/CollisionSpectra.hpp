@@ -56,8 +56,6 @@ class CollisionSpectraFunction final : public FunctionObject, public ContactObse
     };
     /// The kinds seen so far, by name.
     const Kind* kind(const std::string& name) const;
-    /// How each collision is named: materials of a pair (sorted), or material and wall.
-    static std::string kindName(const Simulation& sim, const Collision& c);
 
   protected:
     void execute(const Simulation& sim) override;

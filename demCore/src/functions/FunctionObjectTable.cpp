@@ -14,6 +14,8 @@ std::unique_ptr<FunctionObject> makeWallStressesFunction(const std::string& name
 std::unique_ptr<FunctionObject> makeRegionMassFunction(const std::string& name, const Dict& d);
 std::unique_ptr<FunctionObject> makeCollisionSpectraFunction(const std::string& name,
                                                              const Dict& d);
+std::unique_ptr<FunctionObject> makeForceDistributionFunction(const std::string& name,
+                                                              const Dict& d);
 
 const std::vector<FunctionObjectType>& functionObjectTable() {
     static const std::vector<FunctionObjectType> table = {
@@ -24,6 +26,7 @@ const std::vector<FunctionObjectType>& functionObjectTable() {
         {"wallStresses", &makeWallStressesFunction},
         {"regionMass", &makeRegionMassFunction},
         {"collisionSpectra", &makeCollisionSpectraFunction},
+        {"forceDistribution", &makeForceDistributionFunction},
     };
     return table;
 }
