@@ -230,3 +230,33 @@ TEST(CollisionSpectra, BadSettingsNameTheKey) {
     EXPECT_THROW(spectraFunction("{type: collisionSpectra, binsPerDecade: 0}"), CaseError);
     EXPECT_THROW(spectraFunction("{type: collisionSpectra, bins: 10}"), CaseError);
 }
+
+TEST(CollisionSpectra, WithoutIntervalTheSpectraAreWrittenAtTheEnd) {
+    // a line every step, but the spectra (synced to disk) once, at the end, with the collision
+    // the end closes: a ball dropped from 1 mm bounces, then rests on the floor
+    auto s = demtest::makeSim(2500.0);
+    s->gravity = Vec3(0, 0, -9.81);
+    demtest::setLinearLaw(*s, 1e5, 0.1, 0.0);
+    s->walls.push_back(
+        std::make_unique<PlaneWall>("floor", 1, Motion{}, Vec3::Zero(), Vec3::UnitZ()));
+    s->particles.addSphere(0, 0, 0.005, 2500.0, Vec3(0, 0, 0.006));
+    s->dt = s->minCollisionTime(1.0) / 50.0;
+    s->skin = 0.001;
+    s->initialise();
+    auto f = spectraFunction("{type: collisionSpectra}");
+    const fs::path dir = demtest::freshDir("collisionSpectra_noInterval");
+    runAndEnd(*s, f, dir, 0.05);
+    const fs::path out = dir / "postProcessing/spectra/0";
+    const auto series = readRows(out / "grain-wall_floor.dat");
+    EXPECT_GT(series.size(), 100u);
+    const auto hist = readRows(out / "histogram_grain-wall_floor.dat");
+    double counted = 0.0;
+    for (const auto& row : hist)
+        counted += row[2];
+    const EnergySpectrum& diss =
+        f.kind("grain-wall_floor")->spectrum[CollisionSpectraFunction::dissipated];
+    EXPECT_GE(diss.total(), 2u) << "a bounce, and the resting contact closed at the end";
+    EXPECT_EQ(counted + static_cast<double>(diss.below() + diss.above()),
+              static_cast<double>(diss.total()))
+        << "the resting contact, closed at the end";
+}

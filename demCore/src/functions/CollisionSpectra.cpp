@@ -128,9 +128,11 @@ void CollisionSpectraFunction::writeSpectra(const Simulation& sim, const Kind& k
 }
 
 void CollisionSpectraFunction::execute(const Simulation& sim) {
+    // with no interval (a line every step) the spectra, synced to disk, only at the end
+    const bool spectra = interval_ > 0.0 || ending_;
     for (auto& [key, k] : kinds_) {
         writeLine(sim, k);
-        writeSpectra(sim, k);
+        if (spectra) writeSpectra(sim, k);
     }
     lineStart_ = sim.time();
     pending_ = false;
@@ -139,11 +141,22 @@ void CollisionSpectraFunction::execute(const Simulation& sim) {
 void CollisionSpectraFunction::end(const Simulation& sim) {
     // the collisions still open were closed just before (Simulation::closeCollisions): they
     // are written even when the last interval's line fell on this same time
-    if (pending_ && sim.time() == lastTime_) {
-        execute(sim);
-        return;
+    ending_ = true;
+    if (sim.time() == lastTime_) {
+        // the last interval's line fell on this time: the spectra again (the ones closed
+        // now), and a line only for them
+        if (pending_ || interval_ <= 0.0) {
+            if (pending_) {
+                execute(sim);
+            } else {
+                for (auto& [key, k] : kinds_)
+                    writeSpectra(sim, k);
+            }
+        }
+    } else {
+        FunctionObject::end(sim);
     }
-    FunctionObject::end(sim);
+    ending_ = false;
 }
 
 std::unique_ptr<FunctionObject> makeCollisionSpectraFunction(const std::string& name,

@@ -72,6 +72,7 @@ class CollisionSpectraFunction final : public FunctionObject, public ContactObse
     double startTime_ = 0.0;
     double windowStart_ = 0.0, lineStart_ = 0.0;
     bool pending_ = false; ///< collisions booked since the last write
+    bool ending_ = false;  ///< inside end(): the spectra are written whatever the interval
     /// (material i, material j or -1, wall or -1) -> the kind
     std::map<std::tuple<int, int, int>, Kind> kinds_;
 };
