@@ -139,23 +139,17 @@ void CollisionSpectraFunction::execute(const Simulation& sim) {
 }
 
 void CollisionSpectraFunction::end(const Simulation& sim) {
-    // the collisions still open were closed just before (Simulation::closeCollisions): they
-    // are written even when the last interval's line fell on this same time
+    // The collisions still open were closed just before (Simulation::closeCollisions). When the
+    // last interval's line fell on this same time, they get a line of their own; without an
+    // interval the spectra are due now in any case.
     ending_ = true;
-    if (sim.time() == lastTime_) {
-        // the last interval's line fell on this time: the spectra again (the ones closed
-        // now), and a line only for them
-        if (pending_ || interval_ <= 0.0) {
-            if (pending_) {
-                execute(sim);
-            } else {
-                for (auto& [key, k] : kinds_)
-                    writeSpectra(sim, k);
-            }
-        }
-    } else {
+    if (sim.time() != lastTime_)
         FunctionObject::end(sim);
-    }
+    else if (pending_)
+        execute(sim);
+    else if (interval_ <= 0.0)
+        for (const auto& [key, k] : kinds_)
+            writeSpectra(sim, k);
     ending_ = false;
 }
 

@@ -32,7 +32,6 @@ void ForceDistributionFunction::start(const Simulation& sim, const fs::path& cas
     dir_ = caseDir / "postProcessing" / name_ / timeName(sim.time());
     fs::create_directories(dir_);
     kinds_.clear();
-    lineStart_ = sim.time();
 }
 
 ForceDistributionFunction::Kind& ForceDistributionFunction::kindOf(const Simulation& sim,
@@ -129,7 +128,6 @@ void ForceDistributionFunction::execute(const Simulation& sim) {
                 << k.tangential[b] << "\n";
         writeFileAtomically(dir_ / ("forces_" + k.name + ".dat"), out.str());
     }
-    lineStart_ = sim.time();
 }
 
 std::unique_ptr<FunctionObject> makeForceDistributionFunction(const std::string& name,

@@ -54,7 +54,7 @@ class ForceDistributionFunction final : public FunctionObject, public ContactObs
     std::size_t bins_ = 50;
     double maxRatio_ = 5.0;
     std::filesystem::path caseDir_, dir_;
-    double startTime_ = 0.0, lineStart_ = 0.0;
+    double startTime_ = 0.0;
     std::map<ContactKindKey, Kind> kinds_;
     // this step's contacts of each kind, while they are binned
     std::map<ContactKindKey, std::vector<std::pair<double, double>>> step_;
