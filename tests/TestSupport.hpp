@@ -2,10 +2,11 @@
 // DEM_REQUIRE, how a test reacts to a missing dependency.
 #pragma once
 
+#include "creation/ParticleCreation.hpp"
+#include "functions/FunctionObject.hpp"
+#include "geometry/MillGeometry.hpp"
 #include "laws/HertzMindlin.hpp"
 #include "laws/LinearSpringDashpot.hpp"
-#include "creation/ParticleCreation.hpp"
-#include "geometry/MillGeometry.hpp"
 #include "motions/RotationMotion.hpp"
 #include "sim/Simulation.hpp"
 #include "walls/MeshWall.hpp"
@@ -47,6 +48,34 @@ inline bool allowMissing() {
             }                                                                                      \
         }                                                                                          \
     } while (false)
+
+/// Starts function f in dir (registering it with the engine if it watches contacts), steps s
+/// to tEnd with f after every step, and ends it.
+inline void runWithFunction(dem::Simulation& s, dem::FunctionObject& f,
+                            const std::filesystem::path& dir, double tEnd) {
+    f.start(s, dir);
+    if (dem::ContactObserver* o = f.contactObserver()) s.addObserver(o);
+    while (s.time() < tEnd - 0.5 * s.dt) {
+        s.step();
+        f.maybeExecute(s);
+    }
+    s.closeCollisions();
+    f.end(s);
+}
+
+/// The numbers of each data line (not '#') of a whitespace-columned file.
+inline std::vector<std::vector<double>> dataLines(const std::filesystem::path& file) {
+    std::ifstream in(file);
+    std::vector<std::vector<double>> rows;
+    for (std::string line; std::getline(in, line);) {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream l(line);
+        rows.emplace_back();
+        for (double x; l >> x;)
+            rows.back().push_back(x);
+    }
+    return rows;
+}
 
 /// A simulation with one particle material (0) and one wall material (1), no gravity.
 inline std::unique_ptr<dem::Simulation> makeSim(double density = 2500.0, double youngs = 0.0,

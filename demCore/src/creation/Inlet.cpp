@@ -69,6 +69,7 @@ bool Inlet::apply(Simulation& sim) {
                 : p.addSuperquadric(p.nextId(), spec_.material, shape, spec_.density, x,
                                     spec_.shapes.orientation(rng), spec_.velocity);
         near.push_back({x, p.radius[i]});
+        exchanged_.push_back(ExchangedParticle::of(p, i));
         mass_ += p.mass[i];
         count_ += 1.0;
         sim.tally().inserted += sim.mechanicalEnergy(i);

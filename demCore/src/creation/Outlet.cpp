@@ -46,6 +46,7 @@ bool Outlet::apply(Simulation& sim) {
                  << p.v[k].x() << " " << p.v[k].y() << " " << p.v[k].z() << "\n";
         }
         sim.tally().removed += sim.mechanicalEnergy(k);
+        exchanged_.push_back(ExchangedParticle::of(p, k));
         mass_ += p.mass[k];
         count_ += 1.0;
         p.removeSwap(k);

@@ -3,6 +3,7 @@
 #include "core/Error.hpp"
 #include "io/AtomicFile.hpp"
 #include "io/Dict.hpp"
+#include "sim/ParticleExchange.hpp"
 #include "sim/Simulation.hpp"
 
 #include <iomanip>
@@ -31,11 +32,37 @@ std::size_t FunctionObject::wallNamed(const Simulation& sim, const std::string& 
     throw CaseError("function '" + name_ + "': no wall named '" + wall + "'");
 }
 
+const ParticleExchange& FunctionObject::exchangeNamed(const Simulation& sim,
+                                                      const std::string& exchange) const {
+    std::string known;
+    for (const auto& e : sim.exchanges) {
+        if (e->name() == exchange) return *e;
+        known += (known.empty() ? "" : ", ") + e->name();
+    }
+    throw CaseError("function '" + name_ + "': no inlet or outlet named '" + exchange +
+                    "' (the case has: " + (known.empty() ? "none" : known) + ")");
+}
+
+int FunctionObject::materialNamed(const Simulation& sim, const std::string& material) const {
+    std::string known;
+    for (std::size_t m = 0; m < sim.materials.size(); ++m) {
+        if (sim.materials[m].name == material) return static_cast<int>(m);
+        known += (known.empty() ? "" : ", ") + sim.materials[m].name;
+    }
+    throw CaseError("function '" + name_ + "': no material named '" + material +
+                    "' (the case has: " + known + ")");
+}
+
+fs::path FunctionObject::outputDir(const fs::path& caseDir, double startTime) const {
+    const fs::path dir = caseDir / "postProcessing" / name_ / timeName(startTime);
+    fs::create_directories(dir);
+    return dir;
+}
+
 std::ofstream FunctionObject::openDat(const fs::path& caseDir, double startTime,
                                       const std::string& file,
                                       const std::vector<std::string>& columns) {
-    const fs::path dir = caseDir / "postProcessing" / name_ / timeName(startTime);
-    fs::create_directories(dir);
+    const fs::path dir = outputDir(caseDir, startTime);
     std::ofstream out(dir / file, std::ios::trunc);
     if (!out) throw RunError("cannot write " + (dir / file).string());
     out << "#";

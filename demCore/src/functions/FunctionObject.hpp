@@ -17,6 +17,7 @@ namespace dem {
 
 class ContactObserver;
 class Dict;
+class ParticleExchange;
 class Simulation;
 
 class FunctionObject {
@@ -43,6 +44,12 @@ class FunctionObject {
     virtual void execute(const Simulation& sim) = 0;
     /// The index of the wall called `wall`; a CaseError naming this function if there is none.
     std::size_t wallNamed(const Simulation& sim, const std::string& wall) const;
+    /// The inlet or outlet called `exchange`; a CaseError naming this function if there is none.
+    const ParticleExchange& exchangeNamed(const Simulation& sim, const std::string& exchange) const;
+    /// The index of the material called `material`; a CaseError naming this function if none.
+    int materialNamed(const Simulation& sim, const std::string& material) const;
+    /// caseDir/postProcessing/<name>/<timeName(startTime)>/, created.
+    std::filesystem::path outputDir(const std::filesystem::path& caseDir, double startTime) const;
     /// Opens a .dat file (truncating) with a '#' header line of column names.
     std::ofstream openDat(const std::filesystem::path& caseDir, double startTime,
                           const std::string& file, const std::vector<std::string>& columns);

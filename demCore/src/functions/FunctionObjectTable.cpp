@@ -8,14 +8,18 @@ namespace dem {
 std::unique_ptr<FunctionObject> makeEnergyFunction(const std::string& name, const Dict& d);
 std::unique_ptr<FunctionObject> makeHeapAngleFunction(const std::string& name, const Dict& d);
 std::unique_ptr<FunctionObject> makeWallForcesFunction(const std::string& name, const Dict& d);
-std::unique_ptr<FunctionObject> makeTrackParticlesFunction(const std::string& name,
-                                                           const Dict& d);
+std::unique_ptr<FunctionObject> makeTrackParticlesFunction(const std::string& name, const Dict& d);
 std::unique_ptr<FunctionObject> makeWallStressesFunction(const std::string& name, const Dict& d);
 std::unique_ptr<FunctionObject> makeRegionMassFunction(const std::string& name, const Dict& d);
 std::unique_ptr<FunctionObject> makeCollisionSpectraFunction(const std::string& name,
                                                              const Dict& d);
 std::unique_ptr<FunctionObject> makeForceDistributionFunction(const std::string& name,
                                                               const Dict& d);
+std::unique_ptr<FunctionObject> makeFlowRateFunction(const std::string& name, const Dict& d);
+std::unique_ptr<FunctionObject> makeResidenceTimeFunction(const std::string& name, const Dict& d);
+std::unique_ptr<FunctionObject> makeMixingFunction(const std::string& name, const Dict& d);
+std::unique_ptr<FunctionObject> makeBreakageFunction(const std::string& name, const Dict& d);
+std::unique_ptr<FunctionObject> makePartitionFunction(const std::string& name, const Dict& d);
 
 const std::vector<FunctionObjectType>& functionObjectTable() {
     static const std::vector<FunctionObjectType> table = {
@@ -27,6 +31,11 @@ const std::vector<FunctionObjectType>& functionObjectTable() {
         {"regionMass", &makeRegionMassFunction},
         {"collisionSpectra", &makeCollisionSpectraFunction},
         {"forceDistribution", &makeForceDistributionFunction},
+        {"flowRate", &makeFlowRateFunction},
+        {"residenceTime", &makeResidenceTimeFunction},
+        {"mixing", &makeMixingFunction},
+        {"breakage", &makeBreakageFunction},
+        {"partition", &makePartitionFunction},
     };
     return table;
 }

@@ -15,8 +15,8 @@ void sortCollisions(std::vector<Collision>& v, std::size_t from) {
 }
 } // namespace
 
-void CollisionTracker::add(const std::vector<ContactEvent>& events, double t, double dt,
-                           std::uint64_t step, std::vector<Collision>& ended) {
+void CollisionTracker::add(const std::vector<ContactEvent>& events, const ParticleStore& p,
+                           double t, double dt, std::uint64_t step, std::vector<Collision>& ended) {
     for (const ContactEvent& e : events) {
         const bool flip = e.wall < 0 && e.idJ < e.idI;
         const Key key{flip ? e.idJ : e.idI, flip ? e.idI : e.idJ, e.wall};
@@ -34,6 +34,14 @@ void CollisionTracker::add(const std::vector<ContactEvent>& events, double t, do
                 e.effectiveMass > 0.0 ? 0.5 * dt * e.normalForce() / e.effectiveMass : 0.0;
             c.impactSpeed = std::max(0.0, -e.normalSpeed() + undo);
             c.effectiveMass = e.effectiveMass;
+            const std::size_t a = flip ? static_cast<std::size_t>(e.j) : e.i;
+            c.massI = p.mass[a];
+            c.diameterI = 2.0 * p.equivalentRadius(a);
+            if (e.wall < 0) {
+                const std::size_t b = flip ? e.i : static_cast<std::size_t>(e.j);
+                c.massJ = p.mass[b];
+                c.diameterJ = 2.0 * p.equivalentRadius(b);
+            }
             c.tangentialSpeed = e.tangentialVelocity().norm();
             c.firstPoint = e.point;
         }

@@ -4,6 +4,7 @@
 // their peak force, impulse and the energy each dissipative part took (sim/ContactEvents.hpp).
 #pragma once
 
+#include "particles/ParticleStore.hpp"
 #include "sim/ContactEvents.hpp"
 
 #include <cstdint>
@@ -14,10 +15,11 @@ namespace dem {
 
 class CollisionTracker {
   public:
-    /// Adds the contacts of the step `step` that ended at time t (length dt). Collisions open
-    /// before it that it did not continue are appended to `ended`, sorted by (idI, idJ, wall).
-    void add(const std::vector<ContactEvent>& events, double t, double dt, std::uint64_t step,
-             std::vector<Collision>& ended);
+    /// Adds the contacts of the step `step` that ended at time t (length dt), whose particle
+    /// indices refer to `p`. Collisions open before it that it did not continue are appended
+    /// to `ended`, sorted by (idI, idJ, wall).
+    void add(const std::vector<ContactEvent>& events, const ParticleStore& p, double t, double dt,
+             std::uint64_t step, std::vector<Collision>& ended);
     /// Ends every open collision now (the end of a run), appending them to `ended` (sorted).
     void closeAll(std::vector<Collision>& ended);
     std::size_t openCount() const { return open_.size(); }

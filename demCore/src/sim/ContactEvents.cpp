@@ -61,7 +61,7 @@ void Simulation::publishContacts() {
     }
     if (!collisions) return;
     ended_.clear();
-    collisions_.add(events_, time_, dt, step_, ended_);
+    collisions_.add(events_, particles, time_, dt, step_, ended_);
     if (ended_.empty()) return;
     for (ContactObserver* o : observers_)
         if (o->wantsCollisions()) o->collisionsEnded(*this, ended_);

@@ -79,7 +79,9 @@ struct Collision {
     /// normal approach speed at first touch, m/s (>= 0 closing): at the end of its first step,
     /// with the half of that step's normal impulse that had acted taken back
     double impactSpeed = 0.0;
-    double effectiveMass = 0.0;   ///< of the relative motion (ContactEvent::effectiveMass), kg
+    double effectiveMass = 0.0; ///< of the relative motion (ContactEvent::effectiveMass), kg
+    /// the two particles' masses (kg) and volume-equivalent diameters (m); 0 for a wall's j
+    double massI = 0.0, massJ = 0.0, diameterI = 0.0, diameterJ = 0.0;
     double tangentialSpeed = 0.0; ///< |tangential relative velocity| at its first step, m/s
     double peakNormalForce = 0.0; ///< largest normal force of one step, N
     double normalImpulse = 0.0;   ///< sum over its steps of dt * normal force, N s

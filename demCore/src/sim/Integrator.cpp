@@ -67,7 +67,7 @@ void Simulation::step() {
     const ParticleId firstNew = p.nextId();
     bool changed = false;
     for (auto& e : exchanges)
-        changed |= e->apply(*this);
+        changed |= e->exchange(*this);
     if (changed) forceRebuild_ = true;
 
     computeForces();
