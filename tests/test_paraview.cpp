@@ -131,3 +131,39 @@ TEST(ParaView, OpensAndRendersMillLinerStresses) {
     EXPECT_GT(std::stod(out.substr(k + 31)), 0.0) << out;
     EXPECT_GT(fs::file_size(png), 30000u) << "the picture looks empty";
 }
+
+TEST(ParaView, OpensAndRendersCoarseGrainedFields) {
+    DEM_REQUIRE(haveParaView(), kNeedsParaView);
+    // the settling box, shortened to 0.05 s, with coarse-grained fields over its fill region
+    // (all the beads stay inside it): two records of ten samples
+    const fs::path dir = demtest::freshDir("paraview_coarseGraining");
+    std::string yaml = readText(fs::path(DEM_SOURCE_DIR) / "tutorials/dry/settlingBox/dem.yaml");
+    ASSERT_TRUE(replaceValue(yaml, "endTime:", "0.05")) << "tutorial has no 'endTime: <number>'";
+    yaml += "\n  fields: {type: coarseGraining, interval: 0.025, sampleInterval: 0.0025, width: "
+            "0.008, grid: {type: box, min: [0, 0, 0], max: [0.04, 0.04, 0.1], divisions: [8, 8, "
+            "20]}}\n";
+    std::ofstream(dir / "dem.yaml") << yaml;
+    const std::string log = q((dir / "log.txt").string());
+    ASSERT_EQ(sh(q(DEM_RUN_EXE) + " " + q(dir.string()) + " -quiet > " + log + " 2>&1"), 0)
+        << readText(dir / "log.txt");
+
+    const fs::path png = dir / "fields.png";
+    std::string out;
+    const int rc = pvbatch("coarseGraining.py",
+                           q((dir / "postProcessing/fields/0/fields.xdmf").string()) + " " +
+                               q(png.string()) + " --field solidFraction",
+                           dir / "pvbatch.txt", "coarseGraining", out);
+    EXPECT_EQ(rc, 0) << out;
+    EXPECT_NE(out.find("coarseGraining: OK"), std::string::npos) << out;
+    EXPECT_NE(out.find("XDMF Reader: 2 time steps, 1280 points"), std::string::npos) << out;
+    EXPECT_NE(out.find("Xdmf3ReaderS: 2 time steps, 1280 points"), std::string::npos) << out;
+    // the fill: a quarter of the 0.04 x 0.04 x 0.1 m region is glass (2500 kg/m^3), 0.1 kg
+    // give or take the last bead; its mean solid fraction over the region is that quarter
+    const auto k = out.find("mass ");
+    ASSERT_NE(k, std::string::npos) << out;
+    EXPECT_NEAR(std::stod(out.substr(k + 5)), 0.1, 0.002) << out;
+    const auto m = out.find("solidFraction volume-weighted mean ");
+    ASSERT_NE(m, std::string::npos) << out;
+    EXPECT_NEAR(std::stod(out.substr(m + 35)), 0.25, 0.005) << out;
+    EXPECT_GT(fs::file_size(png), 20000u) << "the picture looks empty";
+}

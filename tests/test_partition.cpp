@@ -57,6 +57,7 @@ TEST(PartitionCurve, FitGivesBackWhitensParameters) {
     // classes 0.4 mm apart: linear interpolation reads the cut within 0.5 %
     EXPECT_NEAR(p.sizeAt(0.5), knownSize(0.5), 0.005 * knownSize(0.5));
     EXPECT_TRUE(std::isnan(p.sizeAt(1.01)));
+    EXPECT_TRUE(std::isnan(p.sizeAt(0.05))); // the finest class is at 0.11 already
 }
 
 TEST(Partition, OutletRecordGivesItsCutAndProbableError) {

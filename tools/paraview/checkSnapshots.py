@@ -16,6 +16,9 @@ import xml.etree.ElementTree as ET
 
 from paraview import simple as pv
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from pvcommon import Checks, array_names, open_reader, save_and_close, scalar_bar, temporal_grids, timesteps, white_view  # noqa: E402
+
 REQUIRED_ARRAYS = ("velocity", "radius", "id")
 
 READERS = {
@@ -23,56 +26,28 @@ READERS = {
     "xdmf3": ("Xdmf3ReaderS", lambda f: pv.Xdmf3ReaderS(FileName=[f])),
 }
 
-failures = []
-
-
-def fail(msg):
-    print("checkSnapshots: FAIL: " + msg, file=sys.stderr)
-    failures.append(msg)
+checks = Checks("checkSnapshots")
+fail = checks.fail
 
 
 def expected_grids(xdmf):
     """(time, NumberOfElements) of every grid of the temporal collection, from the XML."""
-    root = ET.parse(xdmf).getroot()
-    coll = root.find("Domain/Grid")
-    if coll is None or coll.get("CollectionType") != "Temporal":
-        raise RuntimeError(xdmf + ": no temporal collection Domain/Grid")
-    out = []
-    for g in coll.findall("Grid"):
-        out.append((float(g.find("Time").get("Value")),
-                    int(g.find("Topology").get("NumberOfElements"))))
-    return out
-
-
-def point_arrays(source):
-    info = source.GetDataInformation().DataInformation
-    pdi = info.GetPointDataInformation() if hasattr(info, "GetPointDataInformation") else None
-    if pdi is not None:
-        return [pdi.GetArrayInformation(k).GetName() for k in range(pdi.GetNumberOfArrays())]
-    return list(source.PointData.keys())
+    return temporal_grids(xdmf, lambda g: int(g.find("Topology").get("NumberOfElements")))
 
 
 def check_reader(key, xdmf, grids):
     label, make = READERS[key]
-    try:
-        r = make(xdmf)
-        # every point array on
-        if hasattr(r, "PointArrayStatus"):
-            r.PointArrayStatus = r.GetProperty("PointArrayInfo")[::2] or r.PointArrayStatus
-        r.UpdatePipelineInformation()
-    except Exception as e:  # noqa: BLE001 - anything ParaView throws is a failure to open
-        fail("%s: cannot open %s: %s" % (label, xdmf, e))
+    r = open_reader(checks, label, make, xdmf, "Point")
+    if r is None:
         return None
-    times = list(r.TimestepValues) if r.TimestepValues is not None else []
-    if isinstance(r.TimestepValues, float):
-        times = [r.TimestepValues]
+    times = timesteps(r)
     if len(times) != len(grids):
         fail("%s: %d time steps, the XDMF has %d grids" % (label, len(times), len(grids)))
     for k, t in enumerate(times):
         r.UpdatePipeline(t)
         n = r.GetDataInformation().GetNumberOfPoints()
         cells = r.GetDataInformation().GetNumberOfCells()
-        arrays = point_arrays(r)
+        arrays = array_names(r, "Point")
         want = grids[k][1] if k < len(grids) else None
         if not n > 0:
             fail("%s: time %g: no points" % (label, t))
@@ -89,19 +64,13 @@ def check_reader(key, xdmf, grids):
                  % (label, t, ", ".join(missing), ", ".join(arrays)))
     print("checkSnapshots: %s: %d time steps, %d points at the last, arrays %s"
           % (label, len(times), r.GetDataInformation().GetNumberOfPoints(),
-             " ".join(point_arrays(r))))
+             " ".join(array_names(r, "Point"))))
     return r, times
 
 
 def render(reader, times, out):
     t = times[-1] if times else 0.0
-    view = pv.CreateView("RenderView")
-    view.ViewSize = [900, 700]
-    view.ViewTime = t
-    view.OrientationAxesVisibility = 0
-    view.Background = [1, 1, 1]
-    if hasattr(view, "UseColorPaletteForBackground"):
-        view.UseColorPaletteForBackground = 0
+    view = white_view(t)
     reader.UpdatePipeline(t)
     glyph = pv.Glyph(Input=reader, GlyphType="Sphere")
     glyph.ScaleArray = ["POINTS", "radius"]
@@ -115,29 +84,17 @@ def render(reader, times, out):
     pv.ColorBy(disp, ("POINTS", "velocity", "Magnitude"))
     disp.RescaleTransferFunctionToDataRange(True, False)
     disp.SetScalarBarVisibility(view, True)
-    lut = pv.GetColorTransferFunction("velocity")
-    bar = pv.GetScalarBar(lut, view)
-    bar.Title = "velocity magnitude (m/s)"
-    bar.ComponentTitle = ""
-    bar.TitleColor = [0, 0, 0]
-    bar.LabelColor = [0, 0, 0]
+    scalar_bar(view, "velocity", "velocity magnitude (m/s)")
     view.CameraPosition = [1, -1.6, 0.9]
     view.CameraFocalPoint = [0, 0, 0]
     view.CameraViewUp = [0, 0, 1]
     view.ResetCamera()
     pv.Render(view)
-    pv.SaveScreenshot(out, view, ImageResolution=[900, 700])
-    if not (os.path.isfile(out) and os.path.getsize(out) > 1000):
-        fail("no picture written to " + out)
     npts = glyph.GetDataInformation().GetNumberOfPoints()
     if not npts > 0:
         fail("the sphere glyphs have no points")
+    save_and_close(view, [disp], out, checks)
     print("checkSnapshots: rendered time %g (%d glyph points) to %s" % (t, npts, out))
-    # tear the view down here: left to interpreter exit, its GL context can go after the X
-    # connection, and Xvfb/Mesa then aborts pvbatch (GLXBadContext) after a successful run
-    pv.Delete(disp)
-    pv.Delete(view)
-    del view
 
 
 def main():
@@ -175,11 +132,7 @@ def main():
             render(opened[0][0], opened[0][1], os.path.abspath(args.png))
         except Exception as e:  # noqa: BLE001
             fail("rendering failed: %s" % e)
-    if failures:
-        print("checkSnapshots: %d failure(s)" % len(failures), file=sys.stderr)
-        return 1
-    print("checkSnapshots: OK")
-    return 0
+    return checks.finish()
 
 
 if __name__ == "__main__":

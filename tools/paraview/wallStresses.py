@@ -16,44 +16,28 @@ import xml.etree.ElementTree as ET
 
 from paraview import simple as pv
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from pvcommon import Checks, array_names, open_reader, save_and_close, scalar_bar, temporal_grids, timesteps, white_view  # noqa: E402
+
 ARRAYS = ("normalStress", "shearStress", "traction", "impactPower", "shearPower",
           "impactEnergy", "shearEnergy", "contacts", "area")
 READERS = {
     "XDMF Reader": lambda f: pv.XDMFReader(FileNames=[f]),
     "Xdmf3ReaderS": lambda f: pv.Xdmf3ReaderS(FileName=[f]),
 }
-failures = []
+checks = Checks("wallStresses")
+fail = checks.fail
 
 
-def fail(msg):
-    print("wallStresses: FAIL: " + msg, file=sys.stderr)
-    failures.append(msg)
-
-
-def grids_of(xdmf):
-    coll = ET.parse(xdmf).getroot().find("Domain/Grid")
-    if coll is None or coll.get("CollectionType") != "Temporal":
-        raise RuntimeError("no temporal collection Domain/Grid")
-    return [(float(g.find("Time").get("Value")), int(g.find("Topology").get("NumberOfElements")))
-            for g in coll.findall("Grid")]
-
-
-def cell_arrays(source):
-    cdi = source.GetDataInformation().DataInformation.GetCellDataInformation()
-    return [cdi.GetArrayInformation(k).GetName() for k in range(cdi.GetNumberOfArrays())]
+def triangles_of(grid):
+    return int(grid.find("Topology").get("NumberOfElements"))
 
 
 def check(label, make, xdmf, grids):
-    try:
-        r = make(xdmf)
-        if hasattr(r, "CellArrayStatus"):
-            r.CellArrayStatus = r.GetProperty("CellArrayInfo")[::2] or r.CellArrayStatus
-        r.UpdatePipelineInformation()
-    except Exception as e:  # noqa: BLE001 - anything ParaView throws is a failure to open
-        fail("%s: cannot open %s: %s" % (label, xdmf, e))
+    r = open_reader(checks, label, make, xdmf, "Cell")
+    if r is None:
         return None
-    times = r.TimestepValues
-    times = [times] if isinstance(times, float) else list(times or [])
+    times = timesteps(r)
     if len(times) != len(grids):
         fail("%s: %d time steps, the XDMF has %d" % (label, len(times), len(grids)))
     for k, t in enumerate(times):
@@ -62,7 +46,7 @@ def check(label, make, xdmf, grids):
         cells = info.GetNumberOfCells()
         if k < len(grids) and cells != grids[k][1]:
             fail("%s: time %g: %d cells, the XDMF says %d triangles" % (label, t, cells, grids[k][1]))
-        missing = [a for a in ARRAYS if a not in cell_arrays(r)]
+        missing = [a for a in ARRAYS if a not in array_names(r, "Cell")]
         if missing:
             fail("%s: time %g: no cell array %s" % (label, t, ", ".join(missing)))
     print("wallStresses: %s: %d time steps, %d triangles" % (label, len(times), cells))
@@ -82,13 +66,7 @@ def render(reader, times, field, out, clip=None, camera=None):
     mean = sum(f.GetTuple1(i) * a.GetValue(i) for i in range(a.GetNumberOfTuples())) / total
     print("wallStresses: time %g: %s area-weighted mean %.6g over %.6g m^2" % (t, field, mean, total))
 
-    view = pv.CreateView("RenderView")
-    view.ViewSize = [900, 700]
-    view.ViewTime = t
-    view.OrientationAxesVisibility = 0
-    view.Background = [1, 1, 1]
-    if hasattr(view, "UseColorPaletteForBackground"):
-        view.UseColorPaletteForBackground = 0
+    view = white_view(t)
     shown = reader
     if clip is not None:
         # cut away what hides the inside (a mill's front end wall), keeping the side the
@@ -108,24 +86,13 @@ def render(reader, times, field, out, clip=None, camera=None):
         lut.RescaleTransferFunction(max(hi * 1e-3, lo if lo > 0 else hi * 1e-3), hi)
         lut.UseLogScale = 1
     disp.SetScalarBarVisibility(view, True)
-    bar = pv.GetScalarBar(lut, view)
-    bar.Title = field
-    bar.ComponentTitle = ""
-    bar.TitleColor = [0, 0, 0]
-    bar.LabelColor = [0, 0, 0]
+    scalar_bar(view, field, field)
     view.CameraPosition = camera or [0.6, -1.2, 0.4]
     view.CameraFocalPoint = [0, 0, 0]
     view.CameraViewUp = [0, 0, 1]
     view.ResetCamera()
-    pv.Render(view)
-    pv.SaveScreenshot(out, view, ImageResolution=[900, 700])
-    if not (os.path.isfile(out) and os.path.getsize(out) > 1000):
-        fail("no picture written to " + out)
+    save_and_close(view, [disp], out, checks)
     print("wallStresses: rendered time %g to %s" % (t, out))
-    # see checkSnapshots.py: the view goes before the X connection does
-    pv.Delete(disp)
-    pv.Delete(view)
-    del view
 
 
 def main():
@@ -139,7 +106,7 @@ def main():
     args = p.parse_args()
     xdmf = os.path.abspath(args.xdmf)
     try:
-        grids = grids_of(xdmf)
+        grids = temporal_grids(xdmf, triangles_of)
     except (OSError, ET.ParseError, RuntimeError, AttributeError, TypeError, ValueError) as e:
         print("wallStresses: FAIL: %s: %s" % (xdmf, e), file=sys.stderr)
         return 1
@@ -153,11 +120,7 @@ def main():
                    args.clip, args.camera)
         except Exception as e:  # noqa: BLE001
             fail("rendering failed: %s" % e)
-    if failures:
-        print("wallStresses: %d failure(s)" % len(failures), file=sys.stderr)
-        return 1
-    print("wallStresses: OK")
-    return 0
+    return checks.finish()
 
 
 if __name__ == "__main__":

@@ -13,7 +13,9 @@ double PartitionCurve::sizeAt(double fraction) const {
         const double p = partition(k);
         if (p < 0.0) continue;
         if (p >= fraction) {
-            if (pPrev < 0.0 || p == pPrev) return size[k]; // at or below the first class
+            // the curve starts above it: the size lies below the classes' range
+            if (pPrev < 0.0) return std::numeric_limits<double>::quiet_NaN();
+            if (p == pPrev) return size[k];
             return dPrev + (size[k] - dPrev) * (fraction - pPrev) / (p - pPrev);
         }
         dPrev = size[k], pPrev = p;

@@ -24,7 +24,8 @@ struct PartitionCurve {
         const double feed = over[k] + under[k];
         return feed > 0.0 ? over[k] / feed : -1.0;
     }
-    /// the size where the curve first reaches `fraction`; NaN where it never does
+    /// the size where the curve first reaches `fraction`; NaN where it never does, or where
+    /// its first class with feed is already there (the size is below the classes' range)
     double sizeAt(double fraction) const;
 };
 

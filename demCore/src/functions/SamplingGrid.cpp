@@ -83,6 +83,21 @@ int SamplingGrid::cellOf(const Vec3& x) const {
     return c;
 }
 
+void SamplingGrid::clip(int k, double u0, double u1, int& lo, int& hi) const {
+    const int n = n_[static_cast<std::size_t>(k)];
+    // centres at (i + 1/2) / n
+    lo = std::max(0, static_cast<int>(std::floor(u0 * n - 0.5)));
+    hi = std::min(n - 1, static_cast<int>(std::ceil(u1 * n - 0.5)));
+}
+
+Vec3 SamplingGrid::cellCentre(int c) const {
+    const int i = c % n_[0], j = (c / n_[0]) % n_[1], k = c / (n_[0] * n_[1]);
+    const double u0 = (i + 0.5) / n_[0], u1 = (j + 0.5) / n_[1], u2 = (k + 0.5) / n_[2];
+    if (!cylindrical_) return lo_ + Vec3(u0, u1, u2).cwiseProduct(hi_ - lo_);
+    const double rho = u0 * radius_, theta = 2.0 * kPi * u1;
+    return origin_ + u2 * length_ * axis_ + rho * (std::cos(theta) * e1_ + std::sin(theta) * e2_);
+}
+
 double SamplingGrid::cellVolume(int c) const {
     if (!cylindrical_) return (hi_ - lo_).prod() / cellCount();
     const int ring = c % n_[0];

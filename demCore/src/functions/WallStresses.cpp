@@ -4,6 +4,7 @@
 #include "io/AtomicFile.hpp"
 #include "io/Dict.hpp"
 #include "io/Hdf5File.hpp"
+#include "io/XdmfIndex.hpp"
 #include "sim/Simulation.hpp"
 #include "walls/MeshWall.hpp"
 
@@ -171,35 +172,18 @@ void WallStressesFunction::execute(const Simulation& sim) {
 
 void WallStressesFunction::writeIndex(const Tally& t, const std::string& wallName) const {
     const std::string nt = std::to_string(t.fn.size()), nv = std::to_string(t.nVertices);
-    std::ostringstream x;
-    x.precision(17);
-    x << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
-      << "<Xdmf Version=\"2.0\">\n <Domain>\n"
-      << "  <Grid Name=\"" << wallName
-      << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    std::vector<XdmfGrid> grids;
     for (const Record& r : t.records) {
-        auto item = [&](const std::string& rows, int comps, const char* field, const char* type) {
-            return "<DataItem Dimensions=\"" + rows +
-                   (comps > 1 ? " " + std::to_string(comps) : "") + "\" NumberType=\"" + type +
-                   "\" Precision=\"8\" Format=\"HDF\">" + r.file + ":/" + field + "</DataItem>";
-        };
-        x << "   <Grid Name=\"" << r.file << "\" GridType=\"Uniform\">\n"
-          << "    <Time Value=\"" << r.time << "\"/>\n"
-          << "    <Topology TopologyType=\"Triangle\" NumberOfElements=\"" << nt << "\">\n     "
-          << item(nt, 3, "triangles", "Int") << "\n    </Topology>\n"
-          << "    <Geometry GeometryType=\"XYZ\">\n     " << item(nv, 3, "points", "Float")
-          << "\n    </Geometry>\n";
+        std::string g = "    <Topology TopologyType=\"Triangle\" NumberOfElements=\"" + nt +
+                        "\">\n     " + xdmfItem(r.file, {"triangles", nt, 3, "Int", 8}) +
+                        "\n    </Topology>\n    <Geometry GeometryType=\"XYZ\">\n     " +
+                        xdmfItem(r.file, {"points", nv, 3}) + "\n    </Geometry>\n";
         for (const char* f : {"normalStress", "shearStress", "traction", "impactPower",
-                              "shearPower", "impactEnergy", "shearEnergy", "contacts", "area"}) {
-            const bool vec = std::string(f) == "traction";
-            x << "    <Attribute Name=\"" << f << "\" AttributeType=\""
-              << (vec ? "Vector" : "Scalar") << "\" Center=\"Cell\">\n     "
-              << item(nt, vec ? 3 : 1, f, "Float") << "\n    </Attribute>\n";
-        }
-        x << "   </Grid>\n";
+                              "shearPower", "impactEnergy", "shearEnergy", "contacts", "area"})
+            g += xdmfAttribute(r.file, f, {f, nt, std::string(f) == "traction" ? 3 : 1}, "Cell");
+        grids.push_back({r.file, r.time, g});
     }
-    x << "  </Grid>\n </Domain>\n</Xdmf>\n";
-    writeFileAtomically(dir_ / (wallName + ".xdmf"), x.str());
+    writeXdmfIndex(dir_ / (wallName + ".xdmf"), wallName, grids);
 }
 
 std::unique_ptr<FunctionObject> makeWallStressesFunction(const std::string& name, const Dict& d) {

@@ -3,6 +3,7 @@
 #include "core/Error.hpp"
 #include "io/AtomicFile.hpp"
 #include "io/Hdf5File.hpp"
+#include "io/XdmfIndex.hpp"
 
 #include <hdf5.h>
 
@@ -157,47 +158,27 @@ void SnapshotWriter::write(const ParticleStore& p, double time, std::uint64_t st
 }
 
 void SnapshotWriter::writeIndex() const {
-    std::ostringstream x;
-    x.precision(17);
-    x << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
-      << "<Xdmf Version=\"2.0\">\n <Domain>\n"
-      << "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    std::vector<XdmfGrid> grids;
     for (const SnapshotInfo& s : snaps_) {
         if (s.count == 0) continue; // an empty grid trips some readers
         const std::string N = std::to_string(s.count);
-        auto item = [&](const std::string& field, int comps, const char* numberType, int prec) {
-            std::ostringstream d;
-            d << "<DataItem Dimensions=\"" << N << (comps > 1 ? " " + std::to_string(comps) : "")
-              << "\" NumberType=\"" << numberType << "\" Precision=\"" << prec
-              << "\" Format=\"HDF\">" << s.file << ":/" << field << "</DataItem>";
-            return d.str();
-        };
-        x << "   <Grid Name=\"" << s.file << "\" GridType=\"Uniform\">\n"
-          << "    <Time Value=\"" << s.time
-          << "\"/>\n"
-          // with explicit connectivity: without it the Xdmf3 readers (ParaView's default for
-          // .xdmf) make points but no cells, and the default Surface view shows nothing
-          << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << N
-          << "\" NodesPerElement=\"1\">\n     " << item("connectivity", 1, "Int", 8)
-          << "\n    </Topology>\n"
-          << "    <Geometry GeometryType=\"XYZ\">\n     " << item("position", 3, "Float", 8)
-          << "\n    </Geometry>\n";
+        // with explicit connectivity: without it the Xdmf3 readers (ParaView's default for
+        // .xdmf) make points but no cells, and the default Surface view shows nothing
+        std::string t = "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + N +
+                        "\" NodesPerElement=\"1\">\n     " +
+                        xdmfItem(s.file, {"connectivity", N, 1, "Int", 8}) +
+                        "\n    </Topology>\n    <Geometry GeometryType=\"XYZ\">\n     " +
+                        xdmfItem(s.file, {"position", N, 3}) + "\n    </Geometry>\n";
         for (const auto& [field, comps] : snapshotFields()) {
             if (field == "position") continue;
-            const char* at = comps == 1   ? "Scalar"
-                             : comps == 3 ? "Vector"
-                             : comps == 9 ? "Tensor"
-                                          : "Matrix";
-            const char* nt = field == "id" || field == "type" ? "Int" : "Float";
-            const int prec = field == "type" ? 4 : 8;
-            x << "    <Attribute Name=\"" << field << "\" AttributeType=\"" << at
-              << "\" Center=\"Node\">\n     " << item(field, comps, nt, prec)
-              << "\n    </Attribute>\n";
+            const bool integer = field == "id" || field == "type";
+            t += xdmfAttribute(
+                s.file, field,
+                {field, N, comps, integer ? "Int" : "Float", field == "type" ? 4 : 8}, "Node");
         }
-        x << "   </Grid>\n";
+        grids.push_back({s.file, s.time, t});
     }
-    x << "  </Grid>\n </Domain>\n</Xdmf>\n";
-    writeFileAtomically(xdmfPath(), x.str());
+    writeXdmfIndex(xdmfPath(), "particles", grids);
 }
 
 } // namespace dem

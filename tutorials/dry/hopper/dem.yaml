@@ -62,3 +62,12 @@ output:
 
 functions:
   energy: {type: energy, interval: 0.01}
+  # the flow through the hopper's throat, and how long each bead of the bed takes to leave
+  # once the gate opens (first in, first out, or core flow?)
+  throat: {type: flowRate, interval: 0.05, plane: {point: [0, 0, 0], normal: [0, 0, -1], radius: 0.02}}
+  residence:
+    type: residenceTime
+    interval: 0.1
+    from: {region: {type: cylinder, base: [0, 0, -0.01], axis: [0, 0, 1], radius: 0.05, length: 0.2}, time: 0.4}
+    to: {outlet: discharge}
+    bins: 32

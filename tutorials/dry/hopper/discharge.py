@@ -4,7 +4,8 @@ between 20 % and 70 % of the final amount, where the flow is steady) beside Beve
 correlation for a flat-bottomed silo, W = C rho_b sqrt(g) (D - k d)^(5/2) (C = 0.58, k = 1.5, bulk
 density rho_b = 0.6 rho_p), and the same with Rose and Tanaka's factor for a conical hopper,
 (tan theta)^-0.35 for a wall half-angle theta (a 45-degree dead zone); discharged mass against
-time drawn in discharge.png.
+time drawn in discharge.png, beside the residence time distribution of the bed's beads (the
+residenceTime function) and the beads through the throat (the flowRate function).
 
     discharge.py CASE_DIR
 """
@@ -34,6 +35,14 @@ def main():
           f"{beverloo:.4f} kg/s (measured/Beverloo = {rate / beverloo:.2f})")
     print(f"  with Rose-Tanaka's hopper factor for {HALF_ANGLE:.0f} degrees: {hopper:.4f} kg/s "
           f"(measured/that = {rate / hopper:.2f})")
+    # the flowRate function at the throat, and the residence times of the bed's beads
+    throat = np.loadtxt(case / "postProcessing/throat/0/flowRate.dat", ndmin=2)
+    print(f"through the throat (flowRate): {throat[-1, 1]:.0f} beads, {throat[-1, 2]:.4f} kg")
+    summary = np.loadtxt(case / "postProcessing/residence/0/summary.dat", ndmin=2)[0]
+    print(f"residence from the gate's opening (residenceTime): {summary[0]:.0f} beads out, "
+          f"mean {summary[1]:.3f} s, sigma_theta^2 {summary[3]:.3f}, "
+          f"closed-vessel Peclet {summary[4]:.1f}, first out after {summary[6]:.3f} s, "
+          f"last after {summary[7]:.3f} s")
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -41,7 +50,7 @@ def main():
     except ImportError:
         print("discharge.py: no matplotlib (apt-get install python3-matplotlib); no plot")
         return
-    fig, ax = plt.subplots(figsize=(6, 3.5))
+    fig, (ax, ax2) = plt.subplots(1, 2, figsize=(10, 3.5))
     ax.plot(t, mass, lw=1.2, label="discharged (outlet records)")
     tt = np.array([t[sel][0], t[sel][-1]])
     ax.plot(tt, mass[sel][0] + rate * (tt - tt[0]), "k--", lw=1,
@@ -49,6 +58,10 @@ def main():
     ax.set_xlabel("time (s)")
     ax.set_ylabel("mass discharged (kg)")
     ax.legend(loc="lower right")
+    rtd = np.loadtxt(case / "postProcessing/residence/0/rtd.dat", ndmin=2)
+    ax2.step(rtd[:, 0], rtd[:, 1], where="mid")
+    ax2.set_xlabel("residence time from the gate's opening (s)")
+    ax2.set_ylabel("E(t) (1/s)")
     fig.tight_layout()
     fig.savefig(case / "discharge.png", dpi=120)
     print(f"wrote {case / 'discharge.png'}")

@@ -51,3 +51,13 @@ output:
 
 functions:
   energy: {type: energy, interval: 0.01}
+  # the two-halves test: the grains right of the axis at 0.25 s (settled) are the tracer;
+  # Lacey's index over rings x sectors of the drum's cross-section shows them mixing
+  mixing:
+    type: mixing
+    interval: 0.05
+    property: label
+    label: {point: [0, 0, 0], normal: [1, 0, 0]}
+    labelTime: 0.25
+    cells: {type: cylinder, origin: [0, 0, 0], axis: [0, 1, 0], radius: 0.05, length: 0.02, divisions: [3, 16, 1]}
+    minParticles: 10

@@ -4,7 +4,8 @@
 usage: regime.py RUN_DIR T_START
 Prints the mean centre-of-mass angle of the charge (degrees from straight down, positive in the
 direction the shell moves at the bottom) and the mean share of particles not touching anything
-(estimated from the force: a particle in free flight feels gravity only).
+(estimated from the force: a particle in free flight feels gravity only), and the mixing
+function's Lacey index of the two halves labelled at 0.25 s, with its fitted rate.
 """
 import glob
 import math
@@ -33,3 +34,10 @@ if not angles:
     sys.exit("no snapshots after t = %g in %s" % (t0, run))
 print("  charge centre-of-mass angle %6.1f deg, particles in free flight %5.1f %%"
       % (np.mean(angles), 100 * np.mean(airborne)))
+
+# the mixing function: the two halves labelled at 0.25 s, Lacey's index since, its fitted rate
+mix = np.loadtxt(run + "/postProcessing/mixing/0/mixing.dat", ndmin=2)
+rate, _, m0, points = np.loadtxt(run + "/postProcessing/mixing/0/fit.dat", ndmin=2)[0]
+print("  Lacey index %.2f at %.2f s, %.2f at the end (%.2f s); mixing rate %.2f 1/s (%d points)"
+      % (mix[mix[:, 0] >= 0.75][0, 1], mix[mix[:, 0] >= 0.75][0, 0], mix[-1, 1], mix[-1, 0],
+         rate, points))

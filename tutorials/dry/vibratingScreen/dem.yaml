@@ -61,3 +61,12 @@ output:
 
 functions:
   deckPower: {type: wallForces, interval: 0.01, walls: [deck]}
+  # the partition curve of the steady feed (after 1 s), half-millimetre classes
+  screen:
+    type: partition
+    interval: 0.5
+    timeStart: 1.0
+    oversize: [oversize]
+    undersize: [undersize]
+    aperture: 0.006
+    sizeClasses: [0.0035, 0.004, 0.0045, 0.005, 0.0055, 0.006, 0.007, 0.008]

@@ -41,6 +41,13 @@ def main():
         centres.append(0.5 * (lo + hi) * 1000)
         shares.append(100 * u / (u + o))
         print(f"  {1000 * lo:.0f}-{1000 * hi:.0f}            {shares[-1]:5.1f}")
+    # the partition function's reading of the same records (classes of 0.5 mm)
+    summary = case / "postProcessing/screen/0/summary.dat"
+    if summary.exists():
+        s = np.loadtxt(summary, ndmin=2)[0]
+        print(f"partition function: d50 {1000 * s[1]:.2f} mm, d75 {1000 * s[2]:.2f} mm, "
+              f"Whiten alpha {s[5]:.2f}, d50c {1000 * s[6]:.2f} mm, C {s[7]:.2f}; "
+              f"undersize recovery {100 * s[9]:.1f} %, efficiency {100 * s[11]:.1f} %")
     try:
         import matplotlib
         matplotlib.use("Agg")

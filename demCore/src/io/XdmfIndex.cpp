@@ -1,0 +1,42 @@
+#include "io/XdmfIndex.hpp"
+
+#include "io/AtomicFile.hpp"
+
+#include <sstream>
+
+namespace dem {
+
+std::string xdmfItem(const std::string& file, const XdmfArray& a) {
+    std::ostringstream d;
+    d << "<DataItem Dimensions=\"" << a.dims << (a.comps > 1 ? " " + std::to_string(a.comps) : "")
+      << "\" NumberType=\"" << a.numberType << "\" Precision=\"" << a.precision
+      << "\" Format=\"HDF\">" << file << ":/" << a.dataset << "</DataItem>";
+    return d.str();
+}
+
+std::string xdmfAttribute(const std::string& file, const std::string& name, const XdmfArray& a,
+                          const char* center) {
+    const char* type = a.comps == 1   ? "Scalar"
+                       : a.comps == 3 ? "Vector"
+                       : a.comps == 9 ? "Tensor"
+                                      : "Matrix";
+    return "    <Attribute Name=\"" + name + "\" AttributeType=\"" + type + "\" Center=\"" +
+           center + "\">\n     " + xdmfItem(file, a) + "\n    </Attribute>\n";
+}
+
+void writeXdmfIndex(const std::filesystem::path& target, const std::string& name,
+                    const std::vector<XdmfGrid>& grids) {
+    std::ostringstream x;
+    x.precision(17);
+    x << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
+      << "<Xdmf Version=\"2.0\">\n <Domain>\n"
+      << "  <Grid Name=\"" << name << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (const XdmfGrid& g : grids)
+        x << "   <Grid Name=\"" << g.file << "\" GridType=\"Uniform\">\n"
+          << "    <Time Value=\"" << g.time << "\"/>\n"
+          << g.topology << "   </Grid>\n";
+    x << "  </Grid>\n </Domain>\n</Xdmf>\n";
+    writeFileAtomically(target, x.str());
+}
+
+} // namespace dem
