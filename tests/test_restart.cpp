@@ -200,3 +200,48 @@ TEST(Restart, MovingMeshesInletsAndOutletsContinueBitForBit) {
     EXPECT_EQ(first + second, whole) << "removal records of the halves = the continuous run's";
     EXPECT_GT(std::count(whole.begin(), whole.end(), '\n'), 5) << "oversize left in the run";
 }
+
+TEST(Restart, WornMillSurfaceContinuesBitForBit) {
+    // the drum as a mill mesh with lifters whose surface wears (Archard, a million times
+    // faster) and moves every 0.01 s: the restart carries the moved vertices and the books
+    auto worn = [](double endTime) {
+        std::string t = caseText(endTime);
+        const std::string drum =
+            R"(  - {name: drum, type: cylinder, material: steel, base: [0, 0, 0], axis: [0, 0, 1],
+     radius: 0.03, length: 0.02, motion: {type: rotation, rpm: 60}})";
+        const std::string mill =
+            R"(  - {name: drum, type: mill, material: steel, diameter: 0.06, length: 0.02,
+     centre: [0, 0, 0.01], axis: [0, 0, 1], lifters: {count: 4, height: 0.004, topWidth: 0.004},
+     motion: {type: rotation, rpm: 60}})";
+        const auto at = t.find(drum);
+        EXPECT_NE(at, std::string::npos);
+        t.replace(at, drum.size(), mill);
+        t += "  wear: {type: wear, interval: 0.02, archard: {coefficient: 1e-12}, evolve: "
+             "{interval: 0.01, acceleration: 1e6}, profile: {point: [0, 0, 0.01], normal: [0, 0, "
+             "1]}}\n";
+        return t;
+    };
+    const fs::path a = demtest::freshDir("restart_wear_a"), b = demtest::freshDir("restart_wear_b");
+    std::ofstream(a / "dem.yaml") << worn(0.08);
+    ASSERT_EQ(run(a), 0) << demtest::readText(a / "log.run");
+    std::ofstream(b / "dem.yaml") << worn(0.04);
+    ASSERT_EQ(run(b), 0) << demtest::readText(b / "log.run");
+    std::ofstream(b / "dem.yaml") << worn(0.08);
+    ASSERT_EQ(run(b, "-restart"), 0) << demtest::readText(b / "log.run");
+    EXPECT_EQ(demtest::readText(b / "log.run").find("no saved state"), std::string::npos);
+
+    const fs::path fa = lastSnapshot(a), fb = lastSnapshot(b);
+    ASSERT_EQ(fa.filename(), fb.filename());
+    for (const char* field : {"position", "velocity", "angularVelocity"})
+        EXPECT_TRUE(readDataset(fa, field) == readDataset(fb, field)) << field;
+    // the wear books and the surface: the same last line, and it did wear and move
+    const auto la = demtest::dataLines(a / "postProcessing/wear/0/wear.dat").back();
+    const auto lb = demtest::dataLines(b / "postProcessing/wear/0.04/wear.dat").back();
+    EXPECT_EQ(la, lb);
+    ASSERT_EQ(la.size(), 5u);
+    EXPECT_GT(la[1], 0.0);  // abraded
+    EXPECT_GT(la[4], 1e-6); // the surface moved by more than a micron somewhere
+    EXPECT_TRUE(demtest::readText(a / "postProcessing/wear/0/drum_profile_0.08.dat") ==
+                demtest::readText(b / "postProcessing/wear/0.04/drum_profile_0.08.dat"))
+        << "the worn lifters' profiles differ";
+}

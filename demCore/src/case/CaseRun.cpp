@@ -1,9 +1,9 @@
 // The run loop behind demRun: start or restart, step, write, report, stop cleanly on signals.
+#include "case/CaseRun.hpp"
 #include "core/Error.hpp"
 #include "io/AtomicFile.hpp"
 #include "output/Restart.hpp"
 #include "output/SnapshotWriter.hpp"
-#include "case/CaseRun.hpp"
 
 #include <atomic>
 #include <chrono>
@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <iostream>
 #include <omp.h>
+#include <set>
 
 namespace dem {
 
@@ -59,7 +60,7 @@ void CaseRun::start() {
         for (const auto& e : fs::directory_iterator(c.dir / "restart", ec)) {
             const std::string n = e.path().filename().string();
             if (n == "latest" || n.rfind("restart_", 0) == 0 || n.rfind(".restart_", 0) == 0 ||
-                n.rfind(".latest", 0) == 0)
+                n.rfind(".latest", 0) == 0 || n.rfind("state_", 0) == 0)
                 fs::remove(e.path());
         }
         sim.initialise();
@@ -87,6 +88,15 @@ void CaseRun::start() {
         f->start(sim, c.dir);
         // analyses that watch the contacts see every step from the next one on
         if (ContactObserver* o = f->contactObserver()) sim.addObserver(o);
+        if (opt.restart) f->resumeAt(sim.time());
+        if (opt.restart && f->hasState()) {
+            const fs::path state = functionStatePath(f->name(), sim.stepCount());
+            if (fs::exists(state))
+                f->loadState(state, sim);
+            else
+                std::cerr << "Warning: function '" << f->name() << "' has no saved state in "
+                          << state.string() << ": it starts afresh at t = " << sim.time() << "\n";
+        }
     }
     if (!opt.restart) {
         snaps.write(sim.particles, sim.time(), sim.stepCount());
@@ -110,27 +120,47 @@ void CaseRun::start() {
     }
 
     eps = 1e-9 * sim.dt;
-    nextSnap =
-        rc.particlesInterval > 0 ? nextMultiple(sim.time(), rc.particlesInterval) : 1e300;
-    nextRestart =
-        rc.restartInterval > 0 ? nextMultiple(sim.time(), rc.restartInterval) : 1e300;
+    nextSnap = rc.particlesInterval > 0 ? nextMultiple(sim.time(), rc.particlesInterval) : 1e300;
+    nextRestart = rc.restartInterval > 0 ? nextMultiple(sim.time(), rc.restartInterval) : 1e300;
     nextLog = rc.logInterval > 0 ? nextMultiple(sim.time(), rc.logInterval) : 1e300;
     wall0 = std::chrono::steady_clock::now();
     step0 = sim.stepCount();
     t0 = sim.time();
     lastTerm = wall0;
+}
 
+fs::path CaseRun::functionStatePath(const std::string& name, std::uint64_t step) const {
+    char s[32];
+    std::snprintf(s, sizeof s, "_%010llu.txt", static_cast<unsigned long long>(step));
+    return c.dir / "restart" / ("state_" + name + s);
 }
 
 void CaseRun::saveRestart() {
-        extras["overlapSum"] = overlapSum;
-        extras["overlapSteps"] = overlapSteps;
-        extras["overlapMax"] = overlapMax;
-        for (int k = 0; k < 5; ++k)
-            extras[kShapeKeys[k]] = shapeCount[k];
-        for (const auto& e : sim.exchanges)
-            e->save(extras);
-        writeRestart(c.dir / "restart", sim, extras);
+    // the functions' states first: the restart file that names them is written last
+    fs::create_directories(c.dir / "restart");
+    for (const auto& f : rc.functions)
+        if (f->hasState()) f->saveState(functionStatePath(f->name(), sim.stepCount()));
+    extras["overlapSum"] = overlapSum;
+    extras["overlapSteps"] = overlapSteps;
+    extras["overlapMax"] = overlapMax;
+    for (int k = 0; k < 5; ++k)
+        extras[kShapeKeys[k]] = shapeCount[k];
+    for (const auto& e : sim.exchanges)
+        e->save(extras);
+    writeRestart(c.dir / "restart", sim, extras);
+    // the functions' states of the restart files that were dropped go too
+    std::set<std::string> kept;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(c.dir / "restart", ec)) {
+        const std::string n = e.path().filename().string();
+        if (n.rfind("restart_", 0) == 0 && e.path().extension() == ".bin")
+            kept.insert(n.substr(8, n.size() - 12)); // the step's digits
+    }
+    for (const auto& e : fs::directory_iterator(c.dir / "restart", ec)) {
+        const std::string n = e.path().filename().string();
+        if (n.rfind("state_", 0) != 0 || e.path().extension() != ".txt" || n.size() < 15) continue;
+        if (!kept.count(n.substr(n.size() - 14, 10))) fs::remove(e.path(), ec);
+    }
 }
 
 bool CaseRun::advanceTo(double tEnd) {
@@ -147,8 +177,10 @@ bool CaseRun::advanceTo(double tEnd) {
         shapeCount[2] += double(st.shapeFallbacks);
         shapeCount[3] += double(st.shapeUnresolved);
         shapeCount[4] += double(st.shapeSkipped);
-        for (auto& f : rc.functions)
+        for (auto& f : rc.functions) {
             f->maybeExecute(sim);
+            f->adjust(sim);
+        }
         const double t = sim.time();
         if (t >= nextSnap - eps) {
             snaps.write(sim.particles, t, sim.stepCount());

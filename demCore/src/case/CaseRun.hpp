@@ -5,9 +5,9 @@
 // last of them and the summary. Stopping on SIGINT/SIGTERM writes a restart first.
 #pragma once
 
+#include "case/Case.hpp"
 #include "output/Restart.hpp"
 #include "output/SnapshotWriter.hpp"
-#include "case/Case.hpp"
 
 #include <chrono>
 #include <cstdint>
@@ -28,6 +28,9 @@ class CaseRun {
     void saveRestart();
 
   private:
+    /// restart/state_<name>_<step>.txt: a function's state beside the restart of that step
+    std::filesystem::path functionStatePath(const std::string& name, std::uint64_t step) const;
+
     Case& c;
     Simulation& sim;
     RunControl& rc;

@@ -5,6 +5,7 @@
 #include "io/Dict.hpp"
 #include "sim/ParticleExchange.hpp"
 #include "sim/Simulation.hpp"
+#include "walls/MeshWall.hpp"
 
 #include <iomanip>
 
@@ -30,6 +31,35 @@ std::size_t FunctionObject::wallNamed(const Simulation& sim, const std::string& 
     for (std::size_t w = 0; w < sim.walls.size(); ++w)
         if (sim.walls[w]->name() == wall) return w;
     throw CaseError("function '" + name_ + "': no wall named '" + wall + "'");
+}
+
+std::vector<std::size_t> FunctionObject::meshWallsNamed(const Simulation& sim,
+                                                        const std::vector<std::string>& names,
+                                                        const std::string& what) const {
+    // "name (kind), ..." of every wall (a generated mesh is of kind mesh too): no list of the
+    // wall types that make meshes is kept here to go stale
+    std::string all;
+    for (const auto& w : sim.walls)
+        all += (all.empty() ? "" : ", ") + w->name() + " (" + w->kind() + ")";
+    if (all.empty()) all = "none";
+    std::vector<std::size_t> chosen;
+    if (names.empty()) {
+        for (std::size_t w = 0; w < sim.walls.size(); ++w)
+            if (dynamic_cast<const MeshWall*>(sim.walls[w].get())) chosen.push_back(w);
+        if (chosen.empty())
+            throw CaseError("function '" + name_ + "': no triangle-mesh wall for " + what +
+                            " (this case's walls: " + all + ")");
+        return chosen;
+    }
+    for (const std::string& n : names) {
+        const std::size_t w = wallNamed(sim, n);
+        if (!dynamic_cast<const MeshWall*>(sim.walls[w].get()))
+            throw CaseError("function '" + name_ + "': wall '" + n + "' is a " +
+                            sim.walls[w]->kind() + " wall; " + what +
+                            " needs a triangle-mesh wall (this case's walls: " + all + ")");
+        chosen.push_back(w);
+    }
+    return chosen;
 }
 
 const ParticleExchange& FunctionObject::exchangeNamed(const Simulation& sim,

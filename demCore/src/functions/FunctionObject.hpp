@@ -30,7 +30,19 @@ class FunctionObject {
     virtual void start(const Simulation& sim, const std::filesystem::path& caseDir) = 0;
     /// Called after every step; acts when its interval has passed.
     void maybeExecute(const Simulation& sim, bool force = false);
+    /// A restarted run: the records go on every interval from the restart time t, as they
+    /// would have in a run never stopped (no record at t itself: the stopped run wrote it).
+    void resumeAt(double t) { lastTime_ = t; }
     virtual void end(const Simulation& sim) { maybeExecute(sim, true); }
+    /// Called after every step, after maybeExecute, for a function that changes the case as it
+    /// runs (wear moves a mesh wall's surface); the others do nothing.
+    virtual void adjust(Simulation& /*sim*/) {}
+    /// For a function whose state a restart must carry (wear's moved surface): saveState writes
+    /// it beside each restart file, loadState reads it back when a run restarts from that file
+    /// (after start()).
+    virtual bool hasState() const { return false; }
+    virtual void saveState(const std::filesystem::path& /*file*/) const {}
+    virtual void loadState(const std::filesystem::path& /*file*/, Simulation& /*sim*/) {}
     /// Itself, for a function that watches the contacts (the run registers it with the engine
     /// before the first step); nullptr for the others.
     virtual ContactObserver* contactObserver() { return nullptr; }
@@ -44,6 +56,12 @@ class FunctionObject {
     virtual void execute(const Simulation& sim) = 0;
     /// The index of the wall called `wall`; a CaseError naming this function if there is none.
     std::size_t wallNamed(const Simulation& sim, const std::string& wall) const;
+    /// The triangle-mesh walls named (all of them for an empty list), by index; a CaseError
+    /// naming this function, the wall and the analysis `what` if one is another kind or if
+    /// none is a mesh.
+    std::vector<std::size_t> meshWallsNamed(const Simulation& sim,
+                                            const std::vector<std::string>& names,
+                                            const std::string& what) const;
     /// The inlet or outlet called `exchange`; a CaseError naming this function if there is none.
     const ParticleExchange& exchangeNamed(const Simulation& sim, const std::string& exchange) const;
     /// The index of the material called `material`; a CaseError naming this function if none.

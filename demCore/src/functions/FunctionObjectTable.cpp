@@ -20,8 +20,8 @@ std::unique_ptr<FunctionObject> makeResidenceTimeFunction(const std::string& nam
 std::unique_ptr<FunctionObject> makeMixingFunction(const std::string& name, const Dict& d);
 std::unique_ptr<FunctionObject> makeBreakageFunction(const std::string& name, const Dict& d);
 std::unique_ptr<FunctionObject> makePartitionFunction(const std::string& name, const Dict& d);
-std::unique_ptr<FunctionObject> makeCoarseGrainingFunction(const std::string& name,
-                                                           const Dict& d);
+std::unique_ptr<FunctionObject> makeCoarseGrainingFunction(const std::string& name, const Dict& d);
+std::unique_ptr<FunctionObject> makeWearFunction(const std::string& name, const Dict& d);
 
 const std::vector<FunctionObjectType>& functionObjectTable() {
     static const std::vector<FunctionObjectType> table = {
@@ -39,6 +39,7 @@ const std::vector<FunctionObjectType>& functionObjectTable() {
         {"breakage", &makeBreakageFunction},
         {"partition", &makePartitionFunction},
         {"coarseGraining", &makeCoarseGrainingFunction},
+        {"wear", &makeWearFunction},
     };
     return table;
 }

@@ -15,17 +15,6 @@ namespace dem {
 
 namespace fs = std::filesystem;
 
-namespace {
-/// "name (kind), ..." of every wall (a generated mesh is of kind mesh too): no list of the
-/// wall types that make meshes is kept here to go stale.
-std::string wallList(const Simulation& sim) {
-    std::string s;
-    for (const auto& w : sim.walls)
-        s += (s.empty() ? "" : ", ") + w->name() + " (" + w->kind() + ")";
-    return s.empty() ? "none" : s;
-}
-} // namespace
-
 WallStressesFunction::WallStressesFunction(const std::string& name, const Dict& d)
     : FunctionObject(name, d) {
     if (d.has("walls")) names_ = d.getStringList("walls");
@@ -33,25 +22,7 @@ WallStressesFunction::WallStressesFunction(const std::string& name, const Dict& 
 }
 
 void WallStressesFunction::start(const Simulation& sim, const fs::path& caseDir) {
-    std::vector<std::size_t> chosen;
-    if (names_.empty()) {
-        for (std::size_t w = 0; w < sim.walls.size(); ++w)
-            if (dynamic_cast<const MeshWall*>(sim.walls[w].get())) chosen.push_back(w);
-        if (chosen.empty())
-            throw CaseError("function '" + name_ +
-                            "': no triangle-mesh wall to take stresses on (this case's walls: " +
-                            wallList(sim) + ")");
-    } else {
-        for (const std::string& n : names_) {
-            const std::size_t w = wallNamed(sim, n);
-            if (!dynamic_cast<const MeshWall*>(sim.walls[w].get()))
-                throw CaseError("function '" + name_ + "': wall '" + n + "' is a " +
-                                sim.walls[w]->kind() +
-                                " wall; wallStresses needs a triangle-mesh wall (this case's "
-                                "walls: " + wallList(sim) + ")");
-            chosen.push_back(w);
-        }
-    }
+    const std::vector<std::size_t> chosen = meshWallsNamed(sim, names_, "wallStresses");
     dir_ = caseDir / "postProcessing" / name_ / timeName(sim.time());
     fs::create_directories(dir_);
     walls_.clear();
@@ -74,7 +45,8 @@ void WallStressesFunction::start(const Simulation& sim, const fs::path& caseDir)
     timeAtRecord_ = sim.time();
 }
 
-void WallStressesFunction::contacts(const Simulation& sim, const std::vector<ContactEvent>& events) {
+void WallStressesFunction::contacts(const Simulation& sim,
+                                    const std::vector<ContactEvent>& events) {
     if (slot_.empty()) return; // not started
     const double dt = sim.dt;
     for (const ContactEvent& s : events) {
@@ -92,8 +64,7 @@ void WallStressesFunction::contacts(const Simulation& sim, const std::vector<Con
         // the rates of dissipation: by the normal dashpot (impact), and by the tangential
         // dashpot and sliding (shear, abrasion), with the step's end velocities
         const double impactPower = -s.normalDamping.dot(s.velocity);
-        const double shearPower =
-            -(s.tangentialDamping + s.friction).dot(s.velocity) + s.slip / dt;
+        const double shearPower = -(s.tangentialDamping + s.friction).dot(s.velocity) + s.slip / dt;
         t.eImpact[e] += dt * impactPower;
         t.eShear[e] += dt * shearPower;
         t.eImpactAll[e] += dt * impactPower;

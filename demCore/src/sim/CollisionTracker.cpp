@@ -25,6 +25,7 @@ void CollisionTracker::add(const std::vector<ContactEvent>& events, const Partic
         Collision& c = o.c;
         if (fresh) {
             c.idI = key.a, c.idJ = key.b, c.wall = e.wall;
+            c.facet = e.facet;
             c.materialI = flip ? e.materialJ : e.materialI;
             c.materialJ = flip ? e.materialI : e.materialJ;
             c.start = t;

@@ -73,6 +73,7 @@ struct ContactEvent {
 struct Collision {
     ParticleId idI = 0, idJ = -1; ///< idJ = -1 for a wall
     std::int32_t wall = -1;
+    std::int32_t facet = -1; ///< with a wall: the element or triangle of its first step
     int materialI = 0, materialJ = 0;
     double start = 0.0, end = 0.0; ///< times of its first and last step, s
     std::uint64_t steps = 0;

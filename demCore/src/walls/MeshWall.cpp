@@ -1,5 +1,7 @@
 #include "walls/MeshWall.hpp"
 
+#include "core/Error.hpp"
+
 #include "contact/ShapeTriangleContact.hpp"
 
 #include <algorithm>
@@ -12,6 +14,26 @@ MeshWall::MeshWall(std::string name, int material, Motion m, TriangleMesh mesh)
     for (std::size_t v = 0; v < mesh_.nVertices(); ++v)
         reach_ = std::max(reach_, (mesh_.vertex(v) - motion_.origin).norm());
     moved(0.0);
+}
+
+void MeshWall::setVertices(const std::vector<Vec3>& x) {
+    if (x.size() != mesh_.nVertices())
+        throw RunError("wall '" + name() + "': " + std::to_string(x.size()) +
+                       " vertex positions for a mesh of " + std::to_string(mesh_.nVertices()));
+    std::vector<Triangle> soup(mesh_.nTriangles());
+    for (std::size_t t = 0; t < soup.size(); ++t)
+        for (int k = 0; k < 3; ++k)
+            soup[t][k] =
+                x[static_cast<std::size_t>(mesh_.triangle(t)[static_cast<std::size_t>(k)])];
+    TriangleMesh moved(soup);
+    if (moved.nVertices() != mesh_.nVertices())
+        throw RunError("wall '" + name() +
+                       "': moving its vertices welded some together (a worn surface folded onto "
+                       "itself); use a smaller wear acceleration or update interval");
+    mesh_ = std::move(moved);
+    reach_ = 0.0;
+    for (std::size_t v = 0; v < mesh_.nVertices(); ++v)
+        reach_ = std::max(reach_, (mesh_.vertex(v) - motion_.origin).norm());
 }
 
 double MeshWall::surfaceSpeedBound() const {

@@ -1,5 +1,5 @@
 # expect: dem.yaml:57:
-# expect: key 'functions.energy.type': expected one of: energy, heapAngle, wallForces, trackParticles, wallStresses, regionMass, collisionSpectra, forceDistribution, flowRate, residenceTime, mixing, breakage, partition, coarseGraining, got 'energie'
+# expect: key 'functions.energy.type': expected one of: energy, heapAngle, wallForces, trackParticles, wallStresses, regionMass, collisionSpectra, forceDistribution, flowRate, residenceTime, mixing, breakage, partition, coarseGraining, wear, got 'energie'
 # defect: function object type that does not exist
 time:
   endTime: 0.01

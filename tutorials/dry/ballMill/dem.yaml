@@ -60,3 +60,16 @@ functions:
   # collision energy spectra of ball-ball and ball-liner collisions once the charge has turned
   # over (from 2 s): rates above E per second, and per-bin histograms
   spectra: {type: collisionSpectra, interval: 1.0, timeStart: 2.0, energyRange: [1e-9, 1.0]}
+  # liner wear: abrasion (Archard) and impact (Finnie) per triangle once the charge has
+  # turned over (from 1 s); every 0.5 s the worn depth, ten million-fold (3 s of mill time for
+  # some 350 days of a liner's), moves the lifters' surface, and the charge works on the worn
+  # shape; the lifters' profile across the mill's middle is written at every record
+  wear:
+    type: wear
+    interval: 0.5
+    timeStart: 1.0
+    walls: [mill]
+    archard: {coefficient: 1.0e-13}
+    finnie: {coefficient: 1.0e-12}
+    evolve: {interval: 0.5, acceleration: 1.0e7}
+    profile: {point: [0, 0.05, 0], normal: [0, 1, 0]}
