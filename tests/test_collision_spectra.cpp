@@ -41,6 +41,24 @@ void runAndEnd(Simulation& sim, CollisionSpectraFunction& f, const fs::path& dir
     f.end(sim);
 }
 
+/// Balls of radius r dropped at rest from heights h (centre above the touch height) onto a
+/// frictionless plane floor with restitution e, 5 cm apart along x.
+std::unique_ptr<Simulation> droppedBalls(double e, double g, double r,
+                                         const std::vector<double>& h) {
+    auto s = demtest::makeSim(2500.0);
+    s->gravity = Vec3(0, 0, -g);
+    demtest::setLinearLaw(*s, 1e5, e, 0.0);
+    s->walls.push_back(
+        std::make_unique<PlaneWall>("floor", 1, Motion{}, Vec3::Zero(), Vec3::UnitZ()));
+    for (std::size_t k = 0; k < h.size(); ++k)
+        s->particles.addSphere(static_cast<ParticleId>(k), 0, r, 2500.0,
+                               Vec3(0.05 * static_cast<double>(k), 0.0, r + h[k]));
+    s->dt = s->minCollisionTime(1.0) / 50.0;
+    s->skin = 0.001;
+    s->initialise();
+    return s;
+}
+
 /// The bin of spectrum s that holds energy e.
 std::size_t binOf(const EnergySpectrum& s, double e) {
     std::size_t b = 0;
@@ -99,17 +117,7 @@ TEST(CollisionSpectra, DroppedBallsDissipateMghTimesOneMinusESquared) {
     // the lowest ball. So the three largest collisions are the three first bounces.
     const double e = 0.3, g = 9.81, r = 0.005;
     const std::vector<double> h = {0.04, 0.08, 0.16};
-    auto s = demtest::makeSim(2500.0);
-    s->gravity = Vec3(0, 0, -g);
-    demtest::setLinearLaw(*s, 1e5, e, 0.0);
-    s->walls.push_back(
-        std::make_unique<PlaneWall>("floor", 1, Motion{}, Vec3::Zero(), Vec3::UnitZ()));
-    for (std::size_t k = 0; k < h.size(); ++k)
-        s->particles.addSphere(static_cast<ParticleId>(k), 0, r, 2500.0,
-                               Vec3(0.05 * static_cast<double>(k), 0.0, r + h[k]));
-    s->dt = s->minCollisionTime(1.0) / 50.0;
-    s->skin = 0.001;
-    s->initialise();
+    auto s = droppedBalls(e, g, r, h);
     const double m = s->particles.mass[0];
     // bins of 1/20 decade placed so that the lowest first bounce sits mid-bin (the others are
     // 2 and 4 times it: 6.02 and 12.04 bins higher, also well inside theirs)
@@ -259,4 +267,28 @@ TEST(CollisionSpectra, WithoutIntervalTheSpectraAreWrittenAtTheEnd) {
     EXPECT_EQ(counted + static_cast<double>(diss.below() + diss.above()),
               static_cast<double>(diss.total()))
         << "the resting contact, closed at the end";
+}
+
+TEST(CollisionSpectra, DissipationFieldPutsTheEnergyWhereTheBallsLand) {
+    // the three dropped balls of the first test, with a field of cells along the floor: each
+    // ball's cell takes what its bounces dissipate, m g h in all (it ends at rest), no other
+    // cell takes anything
+    const double e = 0.3, g = 9.81, r = 0.005;
+    const std::vector<double> h = {0.04, 0.08, 0.16};
+    auto s = droppedBalls(e, g, r, h);
+    const double m = s->particles.mass[0];
+    auto f = spectraFunction("{type: collisionSpectra, interval: 0.05, field: {cells: {type: box, "
+                             "min: [-0.005, -0.01, -0.005], max: [0.115, 0.01, 0.015], "
+                             "divisions: [12, 1, 2]}}}");
+    const fs::path dir = demtest::freshDir("collisionSpectra_field");
+    runAndEnd(*s, f, dir, 0.5);
+    ASSERT_NE(f.field(), nullptr);
+    const DissipationField& field = *f.field();
+    for (int c = 0; c < field.grid().cellCount(); ++c) {
+        const int ball = c < 12 && c % 5 == 0 ? c / 5 : -1; // cells 0, 5, 10 of the floor row
+        const double want = ball >= 0 ? m * g * h[static_cast<std::size_t>(ball)] : 0.0;
+        EXPECT_NEAR(field.energyWritten(c), want, 0.002 * m * g * h[2]) << "cell " << c;
+    }
+    EXPECT_TRUE(fs::exists(dir / "postProcessing/spectra/0/spectra_field.xdmf"));
+    EXPECT_TRUE(fs::exists(dir / "postProcessing/spectra/0/spectra_field_000000.h5"));
 }

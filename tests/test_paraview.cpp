@@ -151,19 +151,19 @@ TEST(ParaView, OpensAndRendersCoarseGrainedFields) {
     std::string out;
     const int rc = pvbatch("coarseGraining.py",
                            q((dir / "postProcessing/fields/0/fields.xdmf").string()) + " " +
-                               q(png.string()) + " --field solidFraction",
+                               q(png.string()) + " --field density",
                            dir / "pvbatch.txt", "coarseGraining", out);
     EXPECT_EQ(rc, 0) << out;
     EXPECT_NE(out.find("coarseGraining: OK"), std::string::npos) << out;
     EXPECT_NE(out.find("XDMF Reader: 2 time steps, 1280 points"), std::string::npos) << out;
     EXPECT_NE(out.find("Xdmf3ReaderS: 2 time steps, 1280 points"), std::string::npos) << out;
     // the fill: a quarter of the 0.04 x 0.04 x 0.1 m region is glass (2500 kg/m^3), 0.1 kg
-    // give or take the last bead; its mean solid fraction over the region is that quarter
-    const auto k = out.find("mass ");
+    // give or take the last bead; its mean density over the region is a quarter of glass's
+    const auto k = out.find("density integral ");
     ASSERT_NE(k, std::string::npos) << out;
-    EXPECT_NEAR(std::stod(out.substr(k + 5)), 0.1, 0.002) << out;
-    const auto m = out.find("solidFraction volume-weighted mean ");
+    EXPECT_NEAR(std::stod(out.substr(k + 17)), 0.1, 0.002) << out;
+    const auto m = out.find("density volume-weighted mean ");
     ASSERT_NE(m, std::string::npos) << out;
-    EXPECT_NEAR(std::stod(out.substr(m + 35)), 0.25, 0.005) << out;
+    EXPECT_NEAR(std::stod(out.substr(m + 29)), 0.25 * 2500, 0.005 * 2500) << out;
     EXPECT_GT(fs::file_size(png), 20000u) << "the picture looks empty";
 }

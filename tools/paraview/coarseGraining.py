@@ -1,14 +1,15 @@
-"""ParaView check and picture of a coarseGraining record (run with pvbatch, headless under Xvfb):
+"""ParaView check and picture of a structured-grid record - coarseGraining's fields, or
+collisionSpectra's dissipation field (run with pvbatch, headless under Xvfb):
 
     xvfb-run -a pvbatch tools/paraview/coarseGraining.py FIELDS.xdmf OUT.png
         [--field solidFraction] [--normal 0 1 0]
 
 Opens FIELDS.xdmf (postProcessing/<function>/<time>/<function>.xdmf) with ParaView's two XDMF
 readers, checks that every time step is a structured grid of as many points as the XDMF's
-Dimensions say, with the point arrays the function writes, then renders the last step sliced
+Dimensions say, with the point arrays its XML names, then renders the last step sliced
 through the grid's centre (normal --normal) and coloured by FIELD to OUT.png. Prints the field's
-volume-weighted mean and the grains' mass (density x cellVolume summed). Exits non-zero on any
-failure, naming it.
+volume-weighted mean and its integral (field x cellVolume summed: the grains' mass for density,
+the dissipation rate for dissipationPower). Exits non-zero on any failure, naming it.
 """
 import argparse
 import os
@@ -20,11 +21,7 @@ from paraview import simple as pv
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from pvcommon import Checks, array_names, open_reader, save_and_close, scalar_bar, temporal_grids, timesteps, white_view  # noqa: E402
 
-ARRAYS = ("density", "solidFraction", "numberDensity", "meanDiameter", "sauterDiameter",
-          "granularTemperature", "velocity", "kineticStress", "contactStress", "stress",
-          "cellVolume")
-SCALARS = ("density", "solidFraction", "numberDensity", "meanDiameter", "sauterDiameter",
-           "granularTemperature")
+ARRAYS = []  # the attributes the XDMF names, read by main()
 READERS = {
     "XDMF Reader": lambda f: pv.XDMFReader(FileNames=[f]),
     "Xdmf3ReaderS": lambda f: pv.Xdmf3ReaderS(FileName=[f]),
@@ -67,24 +64,31 @@ def render(reader, times, field, normal, out):
     if data.IsA("vtkMultiBlockDataSet"):
         data = data.GetBlock(0)
     pd = data.GetPointData()
-    f, v, rho = pd.GetArray(field), pd.GetArray("cellVolume"), pd.GetArray("density")
+    f, v = pd.GetArray(field), pd.GetArray("cellVolume")
+    if f is None or f.GetNumberOfComponents() != 1:
+        fail("no scalar point array %s to draw" % field)
+        return
     n = v.GetNumberOfTuples()
     volume = sum(v.GetValue(i) for i in range(n))
     mean = sum(f.GetTuple1(i) * v.GetValue(i) for i in range(n)) / volume
-    mass = sum(rho.GetValue(i) * v.GetValue(i) for i in range(n))
+    integral = sum(f.GetTuple1(i) * v.GetValue(i) for i in range(n))
     print("coarseGraining: time %g: %s volume-weighted mean %.6g over %.6g m^3" % (t, field, mean,
                                                                                    volume))
-    print("coarseGraining: time %g: mass %.9g kg" % (t, mass))
+    print("coarseGraining: time %g: %s integral %.9g" % (t, field, integral))
 
     view = white_view(t)
     bounds = data.GetBounds()
     centre = [0.5 * (bounds[2 * k] + bounds[2 * k + 1]) for k in range(3)]
-    cut = pv.Slice(Input=reader)
-    cut.SliceType = "Plane"
-    cut.SliceType.Origin = centre
-    cut.SliceType.Normal = normal
-    cut.UpdatePipeline(t)
-    disp = pv.Show(cut, view)
+    extent = [bounds[2 * k + 1] - bounds[2 * k] for k in range(3)]
+    if sum(abs(normal[k]) * extent[k] for k in range(3)) > 0.0:
+        shown = pv.Slice(Input=reader)
+        shown.SliceType = "Plane"
+        shown.SliceType.Origin = centre
+        shown.SliceType.Normal = normal
+        shown.UpdatePipeline(t)
+    else:  # one layer of points across the normal (a mill's cross-section): draw it whole
+        shown = reader
+    disp = pv.Show(shown, view)
     pv.ColorBy(disp, ("POINTS", field))
     disp.RescaleTransferFunctionToDataRange(True, False)
     disp.SetScalarBarVisibility(view, True)
@@ -101,13 +105,15 @@ def main():
     p = argparse.ArgumentParser(prog="coarseGraining.py")
     p.add_argument("xdmf")
     p.add_argument("png")
-    p.add_argument("--field", default="solidFraction", choices=SCALARS)
+    p.add_argument("--field", default="solidFraction", help="a scalar point array to draw")
     p.add_argument("--normal", type=float, nargs=3, default=[0.0, 1.0, 0.0],
                    help="normal of the slice drawn through the grid's centre")
     args = p.parse_args()
     xdmf = os.path.abspath(args.xdmf)
     try:
         grids = temporal_grids(xdmf, points_of)
+        first = ET.parse(xdmf).getroot().find("Domain/Grid/Grid")
+        ARRAYS.extend(a.get("Name") for a in first.findall("Attribute"))
     except (OSError, ET.ParseError, RuntimeError, AttributeError, TypeError, ValueError) as e:
         print("coarseGraining: FAIL: %s: %s" % (xdmf, e), file=sys.stderr)
         return 1

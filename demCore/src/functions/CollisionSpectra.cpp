@@ -31,7 +31,14 @@ CollisionSpectraFunction::CollisionSpectraFunction(const std::string& name, cons
         throw CaseError(d.where("binsPerDecade") + ": '" + d.keyPath("binsPerDecade") +
                         "': expected a whole number from 1 to 1000");
     binsPerDecade_ = static_cast<int>(b);
-    d.rejectUnknown({"type", "interval", "timeStart", "energyRange", "binsPerDecade"});
+    if (d.has("field")) {
+        const Dict f = d.sub("field");
+        field_.emplace(SamplingGrid::read(f.sub("cells")));
+        f.rejectUnknown({"cells"});
+        if (!(interval_ > 0.0))
+            d.fail("interval", "the time each record of the field averages over, > 0 s");
+    }
+    d.rejectUnknown({"type", "interval", "timeStart", "energyRange", "binsPerDecade", "field"});
 }
 
 void CollisionSpectraFunction::start(const Simulation& sim, const fs::path& caseDir) {
@@ -43,6 +50,12 @@ void CollisionSpectraFunction::start(const Simulation& sim, const fs::path& case
     windowStart_ = std::max(timeStart_, sim.time());
     lineStart_ = sim.time();
     pending_ = false;
+    fieldStart_ = windowStart_;
+}
+
+void CollisionSpectraFunction::contacts(const Simulation& sim,
+                                        const std::vector<ContactEvent>& events) {
+    if (field_ && sim.time() >= windowStart_ + 0.5 * sim.dt) field_->add(events, sim.dt);
 }
 
 CollisionSpectraFunction::Kind& CollisionSpectraFunction::kindOf(const Simulation& sim,
@@ -136,6 +149,10 @@ void CollisionSpectraFunction::execute(const Simulation& sim) {
     }
     lineStart_ = sim.time();
     pending_ = false;
+    if (field_ && sim.time() > fieldStart_) {
+        field_->write(dir_, name_, sim.time(), sim.time() - fieldStart_);
+        fieldStart_ = sim.time();
+    }
 }
 
 void CollisionSpectraFunction::end(const Simulation& sim) {

@@ -22,12 +22,14 @@
 //   histogram_K.dat    the same window: each bin's count and summed energy, per energy
 #pragma once
 
+#include "functions/DissipationField.hpp"
 #include "functions/EnergySpectrum.hpp"
 #include "functions/FunctionObject.hpp"
 #include "sim/ContactEvents.hpp"
 
 #include <array>
 #include <map>
+#include <optional>
 #include <tuple>
 
 namespace dem {
@@ -41,6 +43,10 @@ class CollisionSpectraFunction final : public FunctionObject, public ContactObse
 
     bool wantsCollisions() const override { return true; }
     void collisionsEnded(const Simulation& sim, const std::vector<Collision>& ended) override;
+    /// with a `field`: each step's contacts are booked in its cells
+    void contacts(const Simulation& sim, const std::vector<ContactEvent>& events) override;
+    /// the dissipation field, if asked for (tests read it)
+    const DissipationField* field() const { return field_ ? &*field_ : nullptr; }
 
     enum Energy { dissipated, normal, shear, impact, kEnergies };
     static constexpr std::array<const char*, kEnergies> kEnergyNames = {"dissipated", "normal",
@@ -73,6 +79,8 @@ class CollisionSpectraFunction final : public FunctionObject, public ContactObse
     double windowStart_ = 0.0, lineStart_ = 0.0;
     bool pending_ = false; ///< collisions booked since the last write
     bool ending_ = false;  ///< inside end(): the spectra are written whatever the interval
+    std::optional<DissipationField> field_;
+    double fieldStart_ = 0.0; ///< the start of the field's current record
     /// (material i, material j or -1, wall or -1) -> the kind
     std::map<std::tuple<int, int, int>, Kind> kinds_;
 };

@@ -59,7 +59,13 @@ functions:
   liner: {type: wallStresses, interval: 1.0}   # per-triangle stresses and wear energies
   # collision energy spectra of ball-ball and ball-liner collisions once the charge has turned
   # over (from 2 s): rates above E per second, and per-bin histograms
-  spectra: {type: collisionSpectra, interval: 1.0, timeStart: 2.0, energyRange: [1e-9, 1.0]}
+  # and where the energy goes: the dissipation power per m^3 over the mill's cross-section
+  spectra:
+    type: collisionSpectra
+    interval: 1.0
+    timeStart: 2.0
+    energyRange: [1e-9, 1.0]
+    field: {cells: {type: cylinder, origin: [0, -0.051, 0], axis: [0, 1, 0], radius: 0.152, length: 0.102, divisions: [16, 72, 1]}}
   # liner wear: abrasion (Archard) and impact (Finnie) per triangle once the charge has
   # turned over (from 1 s); every 0.5 s the worn depth, ten million-fold (3 s of mill time for
   # some 350 days of a liner's), moves the lifters' surface, and the charge works on the worn

@@ -51,3 +51,5 @@ functions:
         grid: {type: box, min: [-0.008, -0.008, -0.008], max: [0.048, 0.048, 0.064], divisions: [28, 28, 36]}}
   cg16: {type: coarseGraining, interval: 0.1, timeStart: 0.4, sampleInterval: 0.002, width: 0.016,
          grid: {type: box, min: [-0.016, -0.016, -0.016], max: [0.056, 0.056, 0.064], divisions: [36, 36, 40]}}
+  # contact force distributions of the settled bed (from 0.4 s): the exponential tail
+  forces: {type: forceDistribution, interval: 0.1, timeStart: 0.4, bins: 40, maxRatio: 4}

@@ -61,3 +61,14 @@ functions:
     labelTime: 0.25
     cells: {type: cylinder, origin: [0, 0, 0], axis: [0, 1, 0], radius: 0.05, length: 0.02, divisions: [3, 16, 1]}
     minParticles: 10
+  # breakage predicted by the JK drop-weight model (a medium ore: A = 60 %, b = 1.5 t/kWh) for
+  # every collision from 0.25 s on; size classes of 0.2 mm across the feed
+  breakage:
+    type: breakage
+    interval: 0.25
+    timeStart: 0.25
+    materials: [rock]
+    A: 60
+    b: 1.5
+    minEnergy: 1.0e-4
+    sizeClasses: [0.0038, 0.004, 0.0042]
