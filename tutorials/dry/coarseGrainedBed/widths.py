@@ -4,6 +4,8 @@ walls (coarseGraining functions cg2 .. cg16: Lucy cutoffs of 2-16 mm, beads of 4
 
     widths.py CASE_DIR
 
+Then the forceDistribution function's exponential tails (beta, against Mueth et al.'s 1.2-1.9).
+
 For each width, from the last record: the vertical force through each layer of points
 (sum of stress_zz x cell volume / layer height) over the weight of the density field above it
 (the momentum balance: the walls hold nothing, so the ratio is 1 in the bulk); along the box's
@@ -89,5 +91,18 @@ def main():
     print(f"wrote {case / 'widths.png'}")
 
 
+
+
+def force_tails(case):
+    """The forceDistribution function's tails: beta of P(f) ~ exp(-beta f/<f>), fitted to
+    ln P over 1 < f/<f> < 3, for the grain-grain and the grain-wall contacts."""
+    for kind in ("glass-glass", "glass-wall_box"):
+        d = np.loadtxt(case / "postProcessing/forces/0" / f"forces_{kind}.dat")
+        sel = (d[:, 0] > 1) & (d[:, 0] < 3) & (d[:, 1] > 0)
+        beta = -np.polyfit(d[sel, 0], np.log(d[sel, 1]), 1)[0]
+        print(f"normal force tail, {kind}: beta {beta:.2f} (Mueth et al. 1998: 1.2-1.9)")
+
+
 if __name__ == "__main__":
     main()
+    force_tails(Path(sys.argv[1]))
