@@ -202,8 +202,9 @@ TEST(Restart, MovingMeshesInletsAndOutletsContinueBitForBit) {
 }
 
 TEST(Restart, WornMillSurfaceContinuesBitForBit) {
-    // the drum as a mill mesh with lifters whose surface wears (Archard, a million times
-    // faster) and moves every 0.01 s: the restart carries the moved vertices and the books
+    // the drum as a mill mesh with lifters whose surface wears (Archard and Finnie, a million
+    // times faster) and moves every 0.01 s: the restart carries the moved vertices, the books
+    // and the collisions open at the restart (their impact wear is booked when they end)
     auto worn = [](double endTime) {
         std::string t = caseText(endTime);
         const std::string drum =
@@ -216,7 +217,8 @@ TEST(Restart, WornMillSurfaceContinuesBitForBit) {
         const auto at = t.find(drum);
         EXPECT_NE(at, std::string::npos);
         t.replace(at, drum.size(), mill);
-        t += "  wear: {type: wear, interval: 0.02, archard: {coefficient: 1e-12}, evolve: "
+        t += "  wear: {type: wear, interval: 0.02, archard: {coefficient: 1e-12}, finnie: "
+             "{coefficient: 1e-11}, evolve: "
              "{interval: 0.01, acceleration: 1e6}, profile: {point: [0, 0, 0.01], normal: [0, 0, "
              "1]}}\n";
         return t;

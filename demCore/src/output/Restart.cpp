@@ -230,6 +230,8 @@ void writeRestartData(const fs::path& file, const Simulation& sim, const Restart
         wr.push_back(r);
     }
     o.vec(wr);
+    // the collisions being followed (an analysis books each when it ends)
+    o.vec(sim.collisionTracker().saveOpen());
     o.pod(sim.tally());
     o.pod(sim.lastSortStep());
     o.pod(sim.wallTravel());
@@ -326,6 +328,7 @@ void readRestart(const fs::path& file, Simulation& sim, RestartExtras& extras) {
                              r.element,
                              {Vec3(r.spring[0], r.spring[1], r.spring[2])},
                              Vec3(r.normal[0], r.normal[1], r.normal[2])});
+    sim.collisionTracker().loadOpen(in.vec<CollisionTracker::OpenCollision>());
     sim.tally() = in.pod<EnergyTally>();
     sim.setLastSortStep(in.pod<std::int64_t>());
     sim.setWallTravel(in.pod<double>());

@@ -1,5 +1,6 @@
 // Restart files: the complete state of a run (particles in their current order, neighbour-list
-// reference positions and contact history, wall contact history, energy tally, RNG state, clock)
+// reference positions and contact history, wall contact history, the collisions being followed,
+// energy tally, RNG state, clock)
 // so that a restarted run continues bit for bit as if never stopped. Each file also records the
 // contact models with their coefficients, so it describes itself.
 //
@@ -16,7 +17,7 @@
 namespace dem {
 
 /// First and last 16 bytes of every restart file (the format version is in it).
-inline constexpr char kRestartMagic[16] = "DEMFOAM-RST-v8";
+inline constexpr char kRestartMagic[16] = "DEMFOAM-RST-v9";
 
 /// Values the driver keeps across a restart (running averages and the like).
 using RestartExtras = std::map<std::string, double>;

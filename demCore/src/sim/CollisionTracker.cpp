@@ -73,6 +73,29 @@ void CollisionTracker::add(const std::vector<ContactEvent>& events, const Partic
     sortCollisions(ended, from);
 }
 
+std::vector<CollisionTracker::OpenCollision> CollisionTracker::saveOpen() const {
+    std::vector<OpenCollision> out;
+    out.reserve(open_.size());
+    for (const auto& [key, o] : open_)
+        out.push_back({o.c, o.lastStep, o.stepNormalForce});
+    std::sort(out.begin(), out.end(), [](const OpenCollision& x, const OpenCollision& y) {
+        return std::tie(x.collision.idI, x.collision.idJ, x.collision.wall) <
+               std::tie(y.collision.idI, y.collision.idJ, y.collision.wall);
+    });
+    return out;
+}
+
+void CollisionTracker::loadOpen(const std::vector<OpenCollision>& open) {
+    open_.clear();
+    for (const OpenCollision& o : open) {
+        // the key as add() makes it: the collision holds the smaller id of a pair first
+        Open& slot = open_[Key{o.collision.idI, o.collision.idJ, o.collision.wall}];
+        slot.c = o.collision;
+        slot.lastStep = o.lastStep;
+        slot.stepNormalForce = o.stepNormalForce;
+    }
+}
+
 void CollisionTracker::closeAll(std::vector<Collision>& ended) {
     const std::size_t from = ended.size();
     for (const auto& [key, o] : open_)

@@ -24,6 +24,17 @@ class CollisionTracker {
     void closeAll(std::vector<Collision>& ended);
     std::size_t openCount() const { return open_.size(); }
 
+    /// An open collision as a restart keeps it: what it has booked, and its last step.
+    struct OpenCollision {
+        Collision collision;
+        std::uint64_t lastStep = 0;
+        double stepNormalForce = 0.0;
+    };
+    /// The open collisions, sorted by (idI, idJ, wall), and putting them back: a restarted run
+    /// goes on following the collisions of the run it continues.
+    std::vector<OpenCollision> saveOpen() const;
+    void loadOpen(const std::vector<OpenCollision>& open);
+
   private:
     /// the smaller id first for a pair: a pair is the same collision whichever particle the
     /// loop made i

@@ -141,6 +141,9 @@ class Simulation {
     /// Ends the collisions still open (the end of a run) and hands them to the observers that
     /// follow collisions.
     void closeCollisions();
+    /// the collisions being followed (restart state)
+    const CollisionTracker& collisionTracker() const { return collisions_; }
+    CollisionTracker& collisionTracker() { return collisions_; }
     /// the contacts of the last step, as the observers got them (empty without observers)
     const std::vector<ContactEvent>& contactEvents() const { return events_; }
 
