@@ -13,7 +13,7 @@
 // without fitting the profile. The profile must then saturate as Janssen's curve and the bottom
 // stress fall well short of the hydrostatic. 15 %: Janssen's K is taken constant with depth and
 // the stress uniform across the section, which silo measurements and DEM find true to about
-// 10 % (measured here: 12 % at most, the curve at most 3 % off at the bottom, where the
+// 10 % (measured here: 13 % at most, the curve at most 3 % off at the bottom, where the
 // hydrostatic is 2.8 times it). (The bulk K = sigma_rr / sigma_zz and
 // the wall's mobilised friction are printed beside it.)
 #include "TestSupport.hpp"
