@@ -108,6 +108,11 @@ TEST(ParaView, OpensAndRendersMillLinerStresses) {
     ASSERT_TRUE(replaceValue(yaml, "type: wallStresses, interval:", "0.1"))
         << "tutorial has no 'type: wallStresses, interval: <number>'";
     ASSERT_TRUE(replaceValue(yaml, "particles: {interval:", "1"));
+    // the liner wear from the start, a record every 0.1 s, the surface moving every 0.1 s
+    ASSERT_TRUE(replaceValue(yaml, "type: wear\n    interval: 0.5\n    timeStart:", "0"))
+        << "tutorial has no 'type: wear / interval: 0.5 / timeStart: <number>'";
+    ASSERT_TRUE(replaceValue(yaml, "type: wear\n    interval:", "0.1"));
+    ASSERT_TRUE(replaceValue(yaml, "evolve: {interval:", "0.1"));
     std::ofstream(dir / "dem.yaml") << yaml;
     fs::create_directories(dir / "constant");
     const std::string log = q((dir / "log.txt").string());
@@ -130,6 +135,19 @@ TEST(ParaView, OpensAndRendersMillLinerStresses) {
     ASSERT_NE(k, std::string::npos) << out;
     EXPECT_GT(std::stod(out.substr(k + 31)), 0.0) << out;
     EXPECT_GT(fs::file_size(png), 30000u) << "the picture looks empty";
+
+    // the worn liner: the same surface records, with the wear's fields
+    const fs::path worn = dir / "wear.png";
+    const int rw = pvbatch("wallStresses.py",
+                           q((dir / "postProcessing/wear/0/mill.xdmf").string()) + " " +
+                               q(worn.string()) + " --field depth",
+                           dir / "pvbatch_wear.txt", "wallStresses", out);
+    EXPECT_EQ(rw, 0) << out;
+    EXPECT_NE(out.find("XDMF Reader: 4 time steps"), std::string::npos) << out;
+    EXPECT_NE(out.find("Xdmf3ReaderS: 4 time steps"), std::string::npos) << out;
+    const auto d = out.find("depth area-weighted mean ");
+    ASSERT_NE(d, std::string::npos) << out;
+    EXPECT_GT(std::stod(out.substr(d + 25)), 0.0) << out; // the charge wore the liner
 }
 
 TEST(ParaView, OpensAndRendersCoarseGrainedFields) {

@@ -1,11 +1,12 @@
-"""ParaView check and picture of a wallStresses record (run with pvbatch, headless under Xvfb):
+"""ParaView check and picture of a wallStresses or wear record (run with pvbatch, headless
+under Xvfb):
 
     xvfb-run -a pvbatch tools/paraview/wallStresses.py WALL.xdmf OUT.png [--field shearPower]
         [--clip X Y Z NX NY NZ] [--camera X Y Z]
 
 Opens WALL.xdmf (postProcessing/<function>/<time>/<wall>.xdmf) with ParaView's two XDMF readers,
 checks that every time step is a surface of as many triangle cells as the XDMF says (> 0) with
-the cell arrays the function writes, then renders the last step coloured by FIELD (log scale
+the cell arrays its XML names, then renders the last step coloured by FIELD (log scale
 where the field is positive) to OUT.png. Prints the field's area-weighted mean. Exits non-zero
 on any failure, naming it.
 """
@@ -19,8 +20,7 @@ from paraview import simple as pv
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from pvcommon import Checks, array_names, open_reader, save_and_close, scalar_bar, temporal_grids, timesteps, white_view  # noqa: E402
 
-ARRAYS = ("normalStress", "shearStress", "traction", "impactPower", "shearPower",
-          "impactEnergy", "shearEnergy", "contacts", "area")
+ARRAYS = []  # the cell arrays the XDMF names (wallStresses or wear records), read by main()
 READERS = {
     "XDMF Reader": lambda f: pv.XDMFReader(FileNames=[f]),
     "Xdmf3ReaderS": lambda f: pv.Xdmf3ReaderS(FileName=[f]),
@@ -99,7 +99,7 @@ def main():
     p = argparse.ArgumentParser(prog="wallStresses.py")
     p.add_argument("xdmf")
     p.add_argument("png")
-    p.add_argument("--field", default="shearPower", choices=ARRAYS)
+    p.add_argument("--field", default="shearPower", help="a scalar cell array to draw")
     p.add_argument("--clip", type=float, nargs=6, metavar=("X", "Y", "Z", "NX", "NY", "NZ"),
                    help="show only the side of this plane its normal points to")
     p.add_argument("--camera", type=float, nargs=3, help="camera position (looks at the origin)")
@@ -107,6 +107,8 @@ def main():
     xdmf = os.path.abspath(args.xdmf)
     try:
         grids = temporal_grids(xdmf, triangles_of)
+        first = ET.parse(xdmf).getroot().find("Domain/Grid/Grid")
+        ARRAYS.extend(a.get("Name") for a in first.findall("Attribute"))
     except (OSError, ET.ParseError, RuntimeError, AttributeError, TypeError, ValueError) as e:
         print("wallStresses: FAIL: %s: %s" % (xdmf, e), file=sys.stderr)
         return 1
