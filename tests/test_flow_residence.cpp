@@ -200,3 +200,32 @@ TEST(ResidenceTime, BadInputNamesTheKey) {
         EXPECT_NE(std::string(e.what()).find("out"), std::string::npos) << e.what();
     }
 }
+
+TEST(ResidenceTime, ToSeveralOutletsTimesEachAtItsOwn) {
+    // the region test's 200 beads, the rows with y < 0.03 taken by a box outlet from x = 0.25,
+    // the others by the plane outlet beyond x = 0.3: each row's time is its own distance / u
+    const double u = 0.4, X = 0.3, Xa = 0.25;
+    auto s = carried(u, X, false);
+    OutletSpec a;
+    a.region = std::make_shared<Region>(Region::box(Vec3(Xa, -1, -1), Vec3(0.35, 0.0295, 1)));
+    s->exchanges.insert(s->exchanges.begin(), std::make_unique<Outlet>("early", a));
+    const int n = 200;
+    double want = 0.0;
+    for (int k = 0; k < n; ++k) {
+        const Vec3 x(0.05 + 0.1 * (k + 0.5) / n, 0.003 * (k % 20), 0.0);
+        s->particles.addSphere(k, 0, 0.001, 2500.0, x, Vec3(u, 0, 0));
+        // a box outlet takes a centre inside it, the plane one beyond it: both a step late at
+        // most, half a step on average
+        want += ((x.y() < 0.0295 ? Xa : X) - x.x()) / u;
+    }
+    want /= n;
+    s->initialise();
+    auto f = function("rtd", "{type: residenceTime, from: {region: {type: box, min: [0, -1, -1], "
+                             "max: [0.2, 1, 1]}, time: 0}, to: {outlet: [early, out]}}");
+    const fs::path dir = demtest::freshDir("residence_outlets");
+    demtest::runWithFunction(*s, *f, dir, 1.0);
+    const std::vector<double> sum = firstLine(dir / "postProcessing/rtd/0/summary.dat");
+    ASSERT_EQ(sum.size(), 8u);
+    EXPECT_EQ(sum[0], n);
+    EXPECT_NEAR(sum[1], want + 0.5 * s->dt, 0.5 * s->dt);
+}

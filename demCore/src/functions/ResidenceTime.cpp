@@ -5,7 +5,8 @@
 //                     to: {outlet: discharge}, bins: 40}}
 // from: {inlet: <name>} (each particle the inlet creates, timed from its creation) or
 //       {region: {type: box, ...}, time: t0} (the particles inside the region at t0);
-// to:   {outlet: <name>} (timed at its removal) or {plane: {point, normal, radius}} (at the
+// to:   {outlet: <name>} or {outlet: [<name>, ...]} (timed at its removal by any of them) or
+//       {plane: {point, normal, radius}} (at the
 //       first crossing along the normal).
 // Particles that entered before this run started (a restart) are not timed: a study of
 // residence times runs from its start, or times a region's contents from a time in the run.
@@ -46,9 +47,10 @@ class ResidenceTimeFunction final : public FunctionObject {
             from.rejectUnknown({"region", "time"});
         }
         const Dict to = d.sub("to");
-        to.requireOneOf({"outlet", "plane"}, "an outlet's name, or a plane");
+        to.requireOneOf({"outlet", "plane"}, "an outlet's name (or a list of them), or a plane");
         if (to.has("outlet")) {
-            outlet_ = to.getString("outlet");
+            outlets_ = to.isList("outlet") ? to.getStringList("outlet")
+                                           : std::vector<std::string>{to.getString("outlet")};
             to.rejectUnknown({"outlet"});
         } else {
             plane_ = std::make_unique<PlaneCrossings>(SamplingPlane::read(to.sub("plane")));
@@ -62,7 +64,9 @@ class ResidenceTimeFunction final : public FunctionObject {
 
     void start(const Simulation& sim, const std::filesystem::path& caseDir) override {
         inletRef_ = inlet_.empty() ? nullptr : &exchangeNamed(sim, inlet_);
-        outletRef_ = outlet_.empty() ? nullptr : &exchangeNamed(sim, outlet_);
+        outletRefs_.clear();
+        for (const std::string& o : outlets_)
+            outletRefs_.push_back(&exchangeNamed(sim, o));
         dir_ = outputDir(caseDir, sim.time());
         series_ = openDat(caseDir, sim.time(), "residenceTime.dat",
                           {"time", "entered", "left", "inside", "mean", "variance"});
@@ -89,9 +93,10 @@ class ResidenceTimeFunction final : public FunctionObject {
             for (const ExchangedParticle& e : inletRef_->exchanged())
                 if (entered_.emplace(e.id, t).second) count_ += 1.0;
         tagRegion(sim);
-        if (outletRef_) {
-            for (const ExchangedParticle& e : outletRef_->exchanged())
-                leave(e.id, t);
+        if (!outletRefs_.empty()) {
+            for (const ParticleExchange* o : outletRefs_)
+                for (const ExchangedParticle& e : o->exchanged())
+                    leave(e.id, t);
         } else {
             found_.clear();
             plane_->update(sim.particles, found_);
@@ -140,14 +145,15 @@ class ResidenceTimeFunction final : public FunctionObject {
         writeFileAtomically(dir_ / "rtd.dat", r.str());
     }
 
-    std::string inlet_, outlet_;
+    std::string inlet_;
+    std::vector<std::string> outlets_;
     std::unique_ptr<Region> region_;
     double regionTime_ = 0.0;
     std::unique_ptr<PlaneCrossings> plane_;
     int bins_ = 40;
 
     const ParticleExchange* inletRef_ = nullptr;
-    const ParticleExchange* outletRef_ = nullptr;
+    std::vector<const ParticleExchange*> outletRefs_;
     std::filesystem::path dir_;
     std::ofstream series_;
     std::unordered_map<ParticleId, double> entered_; ///< id -> entry time, still inside
