@@ -44,8 +44,7 @@ CollisionSpectraFunction::CollisionSpectraFunction(const std::string& name, cons
 void CollisionSpectraFunction::start(const Simulation& sim, const fs::path& caseDir) {
     caseDir_ = caseDir;
     startTime_ = sim.time();
-    dir_ = caseDir / "postProcessing" / name_ / timeName(sim.time());
-    fs::create_directories(dir_);
+    dir_ = outputDir(caseDir, sim.time());
     kinds_.clear();
     windowStart_ = std::max(timeStart_, sim.time());
     lineStart_ = sim.time();

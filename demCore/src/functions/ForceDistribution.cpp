@@ -29,8 +29,7 @@ ForceDistributionFunction::ForceDistributionFunction(const std::string& name, co
 void ForceDistributionFunction::start(const Simulation& sim, const fs::path& caseDir) {
     caseDir_ = caseDir;
     startTime_ = sim.time();
-    dir_ = caseDir / "postProcessing" / name_ / timeName(sim.time());
-    fs::create_directories(dir_);
+    dir_ = outputDir(caseDir, sim.time());
     kinds_.clear();
 }
 

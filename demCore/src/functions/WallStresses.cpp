@@ -23,8 +23,7 @@ WallStressesFunction::WallStressesFunction(const std::string& name, const Dict& 
 
 void WallStressesFunction::start(const Simulation& sim, const fs::path& caseDir) {
     const std::vector<std::size_t> chosen = meshWallsNamed(sim, names_, "wallStresses");
-    dir_ = caseDir / "postProcessing" / name_ / timeName(sim.time());
-    fs::create_directories(dir_);
+    dir_ = outputDir(caseDir, sim.time());
     walls_.clear();
     slot_.assign(sim.walls.size(), -1);
     for (const std::size_t w : chosen) {
