@@ -195,12 +195,8 @@ void CoarseGrainingFunction::writeRecord() {
     const std::string file = name_ + stepName;
     const CgFields& f = last_;
     const std::size_t n = f.points.size();
-    std::vector<double> xyz(3 * n);
-    for (std::size_t c = 0; c < n; ++c)
-        for (int a = 0; a < 3; ++a)
-            xyz[3 * c + static_cast<std::size_t>(a)] = f.points[c][a];
     Hdf5Output h5(dir_ / file);
-    h5.write("points", xyz.data(), n, 3);
+    h5.write("points", f.points);
     h5.write("density", f.density.data(), n);
     h5.write("solidFraction", f.solidFraction.data(), n);
     h5.write("numberDensity", f.numberDensity.data(), n);
@@ -221,10 +217,7 @@ void CoarseGrainingFunction::writeRecord() {
 }
 
 void CoarseGrainingFunction::writeIndex() const {
-    const std::array<int, 3> nd = grid_.divisions();
-    // a structured grid's shape, the slowest index first
-    const std::string dims =
-        std::to_string(nd[2]) + " " + std::to_string(nd[1]) + " " + std::to_string(nd[0]);
+    const std::string dims = xdmfDimensions(grid_.divisions());
     const std::pair<const char*, int> fields[] = {
         {"density", 1},      {"solidFraction", 1},  {"numberDensity", 1},
         {"meanDiameter", 1}, {"sauterDiameter", 1}, {"granularTemperature", 1},
@@ -232,9 +225,7 @@ void CoarseGrainingFunction::writeIndex() const {
         {"stress", 9},       {"cellVolume", 1}};
     std::vector<XdmfGrid> grids;
     for (const auto& [file, time] : records_) {
-        std::string g = "    <Topology TopologyType=\"3DSMesh\" Dimensions=\"" + dims +
-                        "\"/>\n    <Geometry GeometryType=\"XYZ\">\n     " +
-                        xdmfItem(file, {"points", dims, 3}) + "\n    </Geometry>\n";
+        std::string g = xdmfStructuredGrid(file, dims);
         for (const auto& [field, comps] : fields)
             g += xdmfAttribute(file, field, {field, dims, comps}, "Node");
         grids.push_back({file, time, g});

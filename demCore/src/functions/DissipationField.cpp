@@ -10,6 +10,10 @@ DissipationField::DissipationField(SamplingGrid grid) : grid_(std::move(grid)) {
     const auto n = static_cast<std::size_t>(grid_.cellCount());
     for (auto* v : {&normal_, &shear_, &other_, &contacts_, &written_})
         v->assign(n, 0.0);
+    for (int c = 0; c < grid_.cellCount(); ++c) {
+        centres_.push_back(grid_.cellCentre(c));
+        volume_.push_back(grid_.cellVolume(c));
+    }
 }
 
 void DissipationField::add(const std::vector<ContactEvent>& events, double dt) {
@@ -27,14 +31,10 @@ void DissipationField::add(const std::vector<ContactEvent>& events, double dt) {
 void DissipationField::write(const std::filesystem::path& dir, const std::string& name, double time,
                              double span) {
     const auto n = static_cast<std::size_t>(grid_.cellCount());
-    std::vector<double> xyz(3 * n), total(n), normal(n), shear(n), contacts(n), volume(n);
+    std::vector<double> total(n), normal(n), shear(n), contacts(n);
     const double per = span > 0.0 ? 1.0 / span : 0.0;
     for (std::size_t c = 0; c < n; ++c) {
-        const Vec3 x = grid_.cellCentre(static_cast<int>(c));
-        for (int a = 0; a < 3; ++a)
-            xyz[3 * c + static_cast<std::size_t>(a)] = x[a];
-        volume[c] = grid_.cellVolume(static_cast<int>(c));
-        const double f = per / volume[c];
+        const double f = per / volume_[c];
         normal[c] = normal_[c] * f;
         shear[c] = shear_[c] * f;
         total[c] = (normal_[c] + shear_[c] + other_[c]) * f;
@@ -45,22 +45,18 @@ void DissipationField::write(const std::filesystem::path& dir, const std::string
     std::snprintf(stepName, sizeof stepName, "_field_%06zu.h5", records_.size());
     const std::string file = name + stepName;
     Hdf5Output h5(dir / file);
-    h5.write("points", xyz.data(), n, 3);
+    h5.write("points", centres_);
     h5.write("dissipationPower", total.data(), n);
     h5.write("normalPower", normal.data(), n);
     h5.write("shearPower", shear.data(), n);
     h5.write("contacts", contacts.data(), n);
-    h5.write("cellVolume", volume.data(), n);
+    h5.write("cellVolume", volume_.data(), n);
     h5.attribute("time", time);
     h5.attribute("averagedOver", span);
     h5.commit();
 
-    const std::array<int, 3> nd = grid_.divisions();
-    const std::string dims =
-        std::to_string(nd[2]) + " " + std::to_string(nd[1]) + " " + std::to_string(nd[0]);
-    std::string g = "    <Topology TopologyType=\"3DSMesh\" Dimensions=\"" + dims +
-                    "\"/>\n    <Geometry GeometryType=\"XYZ\">\n     " +
-                    xdmfItem(file, {"points", dims, 3}) + "\n    </Geometry>\n";
+    const std::string dims = xdmfDimensions(grid_.divisions());
+    std::string g = xdmfStructuredGrid(file, dims);
     for (const char* f :
          {"dissipationPower", "normalPower", "shearPower", "contacts", "cellVolume"})
         g += xdmfAttribute(file, f, {f, dims, 1}, "Node");

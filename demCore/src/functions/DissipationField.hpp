@@ -33,6 +33,8 @@ class DissipationField {
     SamplingGrid grid_;
     std::vector<double> normal_, shear_, other_, contacts_; ///< J (and counts) this record
     std::vector<double> written_;                           ///< J per cell, in the records so far
+    std::vector<Vec3> centres_;  ///< of the cells (the grid does not change)
+    std::vector<double> volume_; ///< of the cells, m^3
     std::vector<XdmfGrid> records_;
 };
 

@@ -81,7 +81,7 @@ void WallStressesFunction::execute(const Simulation& sim) {
     for (Tally& t : walls_) {
         const auto& wall = static_cast<const MeshWall&>(*sim.walls[t.wall]);
         const TriangleMesh& mesh = wall.mesh();
-        const std::size_t nt = mesh.nTriangles(), nv = mesh.nVertices();
+        const std::size_t nt = mesh.nTriangles();
         Fields& out = t.last;
         for (auto* v : {&out.normalStress, &out.shearStress, &out.impactPower, &out.shearPower,
                         &out.impactEnergy, &out.shearEnergy, &out.contacts, &out.area})
@@ -104,20 +104,10 @@ void WallStressesFunction::execute(const Simulation& sim) {
         }
 
         // the surface where it is now, and its fields
-        std::vector<double> xyz(3 * nv);
-        for (std::size_t v = 0; v < nv; ++v) {
-            const Vec3 x = wall.placed(mesh.vertex(v));
-            for (int c = 0; c < 3; ++c)
-                xyz[3 * v + c] = x[c];
-        }
-        std::vector<std::int64_t> conn(3 * nt);
-        for (std::size_t e = 0; e < nt; ++e)
-            for (int c = 0; c < 3; ++c)
-                conn[3 * e + c] = mesh.triangle(e)[static_cast<std::size_t>(c)];
         const std::string file = wall.name() + stepName;
         Hdf5Output h5(dir_ / file);
-        h5.write("points", xyz.data(), nv, 3);
-        h5.write("triangles", conn.data(), nt, 3);
+        h5.write("points", wall.placedVertices());
+        h5.write("triangles", mesh.vertexIndices().data(), nt, 3);
         h5.write("normalStress", out.normalStress.data(), nt);
         h5.write("shearStress", out.shearStress.data(), nt);
         h5.write("traction", out.traction.data(), nt, 3);
@@ -141,13 +131,10 @@ void WallStressesFunction::execute(const Simulation& sim) {
 }
 
 void WallStressesFunction::writeIndex(const Tally& t, const std::string& wallName) const {
-    const std::string nt = std::to_string(t.fn.size()), nv = std::to_string(t.nVertices);
+    const std::string nt = std::to_string(t.fn.size());
     std::vector<XdmfGrid> grids;
     for (const Record& r : t.records) {
-        std::string g = "    <Topology TopologyType=\"Triangle\" NumberOfElements=\"" + nt +
-                        "\">\n     " + xdmfItem(r.file, {"triangles", nt, 3, "Int", 8}) +
-                        "\n    </Topology>\n    <Geometry GeometryType=\"XYZ\">\n     " +
-                        xdmfItem(r.file, {"points", nv, 3}) + "\n    </Geometry>\n";
+        std::string g = xdmfTriangleSurface(r.file, t.fn.size(), t.nVertices);
         for (const char* f : {"normalStress", "shearStress", "traction", "impactPower",
                               "shearPower", "impactEnergy", "shearEnergy", "contacts", "area"})
             g += xdmfAttribute(r.file, f, {f, nt, std::string(f) == "traction" ? 3 : 1}, "Cell");

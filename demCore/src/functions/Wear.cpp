@@ -194,16 +194,8 @@ void WearFunction::writeRecord(const Simulation& sim, Books& b) {
     const std::string& wn = sim.walls[b.wall]->name();
     const TriangleMesh& m = b.mesh->mesh();
     const std::size_t nt = m.nTriangles(), nv = m.nVertices();
-    std::vector<double> xyz(3 * nv), depth(nt), abr(nt), imp(nt), area(nt);
-    for (std::size_t v = 0; v < nv; ++v) {
-        const Vec3 x = b.mesh->placed(m.vertex(v));
-        for (int c = 0; c < 3; ++c)
-            xyz[3 * v + static_cast<std::size_t>(c)] = x[c];
-    }
-    std::vector<std::int64_t> conn(3 * nt);
+    std::vector<double> depth(nt), abr(nt), imp(nt), area(nt);
     for (std::size_t t = 0; t < nt; ++t) {
-        for (int c = 0; c < 3; ++c)
-            conn[3 * t + static_cast<std::size_t>(c)] = m.triangle(t)[static_cast<std::size_t>(c)];
         area[t] = m.area(t);
         const double inv = area[t] > 0.0 ? 1.0 / area[t] : 0.0;
         abr[t] = b.abrasion[t] * inv, imp[t] = b.impact[t] * inv;
@@ -213,8 +205,8 @@ void WearFunction::writeRecord(const Simulation& sim, Books& b) {
     std::snprintf(stepName, sizeof stepName, "_%06zu.h5", records_[k].size());
     const std::string file = wn + stepName;
     Hdf5Output h5(dir_ / file);
-    h5.write("points", xyz.data(), nv, 3);
-    h5.write("triangles", conn.data(), nt, 3);
+    h5.write("points", b.mesh->placedVertices());
+    h5.write("triangles", m.vertexIndices().data(), nt, 3);
     h5.write("depth", depth.data(), nt);
     h5.write("abrasionDepth", abr.data(), nt);
     h5.write("impactDepth", imp.data(), nt);
@@ -225,13 +217,10 @@ void WearFunction::writeRecord(const Simulation& sim, Books& b) {
     h5.commit();
     records_[k].push_back({file, sim.time()});
 
-    const std::string snt = std::to_string(nt), snv = std::to_string(nv);
+    const std::string snt = std::to_string(nt);
     std::vector<XdmfGrid> grids;
     for (const Record& r : records_[k]) {
-        std::string g = "    <Topology TopologyType=\"Triangle\" NumberOfElements=\"" + snt +
-                        "\">\n     " + xdmfItem(r.file, {"triangles", snt, 3, "Int", 8}) +
-                        "\n    </Topology>\n    <Geometry GeometryType=\"XYZ\">\n     " +
-                        xdmfItem(r.file, {"points", snv, 3}) + "\n    </Geometry>\n";
+        std::string g = xdmfTriangleSurface(r.file, nt, nv);
         for (const char* f : {"depth", "abrasionDepth", "impactDepth", "moved", "area"})
             g += xdmfAttribute(r.file, f, {f, snt, 1}, "Cell");
         grids.push_back({r.file, r.time, g});

@@ -55,6 +55,12 @@ void scalarAttribute(hid_t file, const char* name, hid_t type, const void* v) {
 }
 } // namespace
 
+void Hdf5Output::write(const char* name, const std::vector<Vec3>& v) {
+    // an Eigen 3-vector is three contiguous doubles: the list is an n x 3 array as it is
+    static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 is three packed doubles");
+    write(name, v.empty() ? nullptr : v.front().data(), v.size(), 3);
+}
+
 void Hdf5Output::attribute(const char* name, double v) {
     scalarAttribute(file_, name, H5T_NATIVE_DOUBLE, &v);
 }

@@ -2,11 +2,14 @@
 // over the target, so a reader (ParaView, a restart) never meets a half-written file.
 #pragma once
 
+#include "core/Types.hpp"
+
 #include <hdf5.h>
 
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace dem {
 
@@ -21,6 +24,8 @@ class Hdf5Output {
     void write(const char* name, const double* data, std::size_t n, int comps = 1);
     void write(const char* name, const std::int64_t* data, std::size_t n, int comps = 1);
     void write(const char* name, const int* data, std::size_t n, int comps = 1);
+    /// An n x 3 dataset of points or vectors.
+    void write(const char* name, const std::vector<Vec3>& v);
     void attribute(const char* name, double v);
     void attribute(const char* name, unsigned long long v);
 

@@ -24,6 +24,25 @@ std::string xdmfAttribute(const std::string& file, const std::string& name, cons
            center + "\">\n     " + xdmfItem(file, a) + "\n    </Attribute>\n";
 }
 
+std::string xdmfTriangleSurface(const std::string& file, std::size_t nTriangles,
+                                std::size_t nVertices) {
+    const std::string nt = std::to_string(nTriangles), nv = std::to_string(nVertices);
+    return "    <Topology TopologyType=\"Triangle\" NumberOfElements=\"" + nt + "\">\n     " +
+           xdmfItem(file, {"triangles", nt, 3, "Int", 8}) +
+           "\n    </Topology>\n    <Geometry GeometryType=\"XYZ\">\n     " +
+           xdmfItem(file, {"points", nv, 3}) + "\n    </Geometry>\n";
+}
+
+std::string xdmfDimensions(const std::array<int, 3>& n) {
+    return std::to_string(n[2]) + " " + std::to_string(n[1]) + " " + std::to_string(n[0]);
+}
+
+std::string xdmfStructuredGrid(const std::string& file, const std::string& dims) {
+    return "    <Topology TopologyType=\"3DSMesh\" Dimensions=\"" + dims +
+           "\"/>\n    <Geometry GeometryType=\"XYZ\">\n     " +
+           xdmfItem(file, {"points", dims, 3}) + "\n    </Geometry>\n";
+}
+
 void writeXdmfIndex(const std::filesystem::path& target, const std::string& name,
                     const std::vector<XdmfGrid>& grids) {
     std::ostringstream x;

@@ -4,6 +4,7 @@
 // fields; this writes the XML around them, atomically.
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -26,6 +27,19 @@ std::string xdmfItem(const std::string& file, const XdmfArray& a);
 /// An attribute (Scalar, Vector or Tensor by its components) centred on "Node" or "Cell".
 std::string xdmfAttribute(const std::string& file, const std::string& name, const XdmfArray& a,
                           const char* center);
+
+/// The <Topology> and <Geometry> of a triangle surface whose record holds "triangles"
+/// (nTriangles x 3 vertex numbers) and "points" (nVertices x 3).
+std::string xdmfTriangleSurface(const std::string& file, std::size_t nTriangles,
+                                std::size_t nVertices);
+
+/// A structured grid's Dimensions: its point counts n[0] x n[1] x n[2] (n[0] fastest), written
+/// slowest first as XDMF wants them.
+std::string xdmfDimensions(const std::array<int, 3>& n);
+
+/// The <Topology> and <Geometry> of a structured grid (3DSMesh) of Dimensions dims whose record
+/// holds "points".
+std::string xdmfStructuredGrid(const std::string& file, const std::string& dims);
 
 struct XdmfGrid {
     std::string file; ///< the record's HDF5 file, relative to the index

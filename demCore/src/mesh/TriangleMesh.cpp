@@ -247,6 +247,14 @@ std::vector<Triangle> TriangleMesh::soup() const {
     return out;
 }
 
+std::vector<std::int64_t> TriangleMesh::vertexIndices() const {
+    std::vector<std::int64_t> out(3 * tri_.size());
+    for (std::size_t t = 0; t < tri_.size(); ++t)
+        for (std::size_t k = 0; k < 3; ++k)
+            out[3 * t + k] = tri_[t][k];
+    return out;
+}
+
 MeshReport TriangleMesh::check() const {
     MeshReport r;
     for (std::size_t t = 0; t < tri_.size(); ++t) {

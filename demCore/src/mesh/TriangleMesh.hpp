@@ -62,6 +62,8 @@ class TriangleMesh {
     double area(std::size_t t) const { return area_[t]; }
     /// The triangles as a soup again (for writing STL).
     std::vector<Triangle> soup() const;
+    /// Each triangle's three vertex numbers in a row, nTriangles x 3 (for output).
+    std::vector<std::int64_t> vertexIndices() const;
     const Vec3& lower() const { return lo_; }
     const Vec3& upper() const { return hi_; }
 

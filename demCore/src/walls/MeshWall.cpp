@@ -153,6 +153,13 @@ Vec3 MeshWall::placed(const Vec3& ref) const {
     return centre_ + rotation_ * (ref - motion_.origin);
 }
 
+std::vector<Vec3> MeshWall::placedVertices() const {
+    std::vector<Vec3> out(mesh_.nVertices());
+    for (std::size_t v = 0; v < out.size(); ++v)
+        out[v] = placed(mesh_.vertex(v));
+    return out;
+}
+
 std::vector<Triangle> MeshWall::placedTriangles() const {
     std::vector<Triangle> out = mesh_.soup();
     for (Triangle& t : out)

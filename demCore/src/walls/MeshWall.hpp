@@ -42,6 +42,8 @@ class MeshWall final : public Wall {
     Vec3 placed(const Vec3& ref) const;
     /// The mesh where it is now, as triangles (for output).
     std::vector<Triangle> placedTriangles() const;
+    /// The mesh's vertices where they are now, by vertex number (for output).
+    std::vector<Vec3> placedVertices() const;
     /// Puts every vertex v of the reference geometry at x[v] (a worn liner's new surface) and
     /// rebuilds the mesh's search structures; triangles and vertices keep their numbers. The
     /// simulation must then rebuild its candidate lists (Simulation::invalidateNeighbours).
