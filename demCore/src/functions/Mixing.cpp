@@ -34,13 +34,16 @@ class MixingFunction final : public FunctionObject {
   public:
     MixingFunction(const std::string& name, const Dict& d)
         : FunctionObject(name, d), grid_(SamplingGrid::read(d.sub("cells"))) {
-        property_ = d.getChoice("property", {"material", "size", "label"});
+        const std::string property = d.getChoice("property", {"material", "size", "label"});
+        property_ = property == "material" ? Property::material
+                    : property == "size"   ? Property::size
+                                           : Property::label;
         std::vector<std::string> valid = {"type",  "interval",     "property",
                                           "cells", "minParticles", "timeStart"};
-        if (property_ == "material") {
+        if (property_ == Property::material) {
             tracerName_ = d.getString("tracer");
             valid.push_back("tracer");
-        } else if (property_ == "size") {
+        } else if (property_ == Property::size) {
             split_ = d.getPositive("split");
             if (d.has("up")) {
                 up_ = d.getVec3("up");
@@ -60,14 +63,14 @@ class MixingFunction final : public FunctionObject {
     }
 
     void start(const Simulation& sim, const std::filesystem::path& caseDir) override {
-        if (property_ == "material") tracer_ = materialNamed(sim, tracerName_);
-        if (property_ == "size" && !upGiven_)
+        if (property_ == Property::material) tracer_ = materialNamed(sim, tracerName_);
+        if (property_ == Property::size && !upGiven_)
             up_ = sim.gravity.norm() > 0.0 ? Vec3(-sim.gravity.normalized()) : Vec3::UnitZ();
         dir_ = outputDir(caseDir, sim.time());
         std::vector<std::string> columns = {"time",     "lacey",      "intensity",
                                             "variance", "segregated", "random",
                                             "fraction", "cells",      "particles"};
-        if (property_ == "size") columns.push_back("segregationIndex");
+        if (property_ == Property::size) columns.push_back("segregationIndex");
         out_ = openDat(caseDir, sim.time(), "mixing.dat", columns);
         labels_.clear();
         labelled_ = false;
@@ -92,13 +95,15 @@ class MixingFunction final : public FunctionObject {
     void execute(const Simulation& sim) override {
         label(sim);
         if (sim.time() < timeStart_ - 0.5 * sim.dt) return;
-        if (property_ == "label" && !labelled_) return;
+        if (property_ == Property::label && !labelled_) return;
         const ParticleStore& p = sim.particles;
         count_.assign(static_cast<std::size_t>(grid_.cellCount()), 0.0);
         tracer_count_.assign(count_.size(), 0.0);
+        inGrid_.clear();
         for (std::size_t k = 0; k < p.nOwned(); ++k) {
             const int c = grid_.cellOf(p.x[k]);
             if (c < 0) continue;
+            inGrid_.push_back(k);
             count_[static_cast<std::size_t>(c)] += 1.0;
             if (isTracer(p, k)) tracer_count_[static_cast<std::size_t>(c)] += 1.0;
         }
@@ -106,7 +111,7 @@ class MixingFunction final : public FunctionObject {
         out_ << sim.time() << " " << m.lacey << " " << m.intensity << " " << m.variance << " "
              << m.segregated << " " << m.random << " " << m.fraction << " " << m.cells << " "
              << m.particles;
-        if (property_ == "size") out_ << " " << segregationIndex(p);
+        if (property_ == Property::size) out_ << " " << segregationIndex(p);
         out_ << "\n";
         out_.flush();
         times_.push_back(sim.time());
@@ -115,27 +120,28 @@ class MixingFunction final : public FunctionObject {
 
   private:
     bool isTracer(const ParticleStore& p, std::size_t k) const {
-        if (property_ == "material") return p.type[k] == tracer_;
-        if (property_ == "size") return 2.0 * p.equivalentRadius(k) < split_;
+        if (property_ == Property::material) return p.type[k] == tracer_;
+        if (property_ == Property::size) return 2.0 * p.equivalentRadius(k) < split_;
         const auto id = static_cast<std::size_t>(p.id[k]);
         return id < labels_.size() && labels_[id] != 0;
     }
     void label(const Simulation& sim) {
-        if (property_ != "label" || labelled_ || sim.time() < labelTime_ - 0.5 * sim.dt) return;
+        if (property_ != Property::label || labelled_ || sim.time() < labelTime_ - 0.5 * sim.dt)
+            return;
         const ParticleStore& p = sim.particles;
         labels_.assign(static_cast<std::size_t>(p.nextId()), 0);
         for (std::size_t k = 0; k < p.nOwned(); ++k)
             labels_[static_cast<std::size_t>(p.id[k])] = label_.side(p.x[k]) > 0.0 ? 1 : 0;
         labelled_ = true;
     }
-    /// (h_large - h_small) / h_all of the particles in the grid, heights from the lowest
+    /// (h_large - h_small) / h_all of the particles in the grid (inGrid_, as execute found
+    /// them), heights from the lowest
     double segregationIndex(const ParticleStore& p) const {
         double lowest = INFINITY;
-        for (std::size_t k = 0; k < p.nOwned(); ++k)
-            if (grid_.cellOf(p.x[k]) >= 0) lowest = std::min(lowest, p.x[k].dot(up_));
+        for (std::size_t k : inGrid_)
+            lowest = std::min(lowest, p.x[k].dot(up_));
         double hs = 0, ns = 0, hl = 0, nl = 0;
-        for (std::size_t k = 0; k < p.nOwned(); ++k) {
-            if (grid_.cellOf(p.x[k]) < 0) continue;
+        for (std::size_t k : inGrid_) {
             const double h = p.x[k].dot(up_) - lowest;
             if (2.0 * p.equivalentRadius(k) < split_)
                 hs += h, ns += 1;
@@ -147,7 +153,9 @@ class MixingFunction final : public FunctionObject {
     }
 
     SamplingGrid grid_;
-    std::string property_, tracerName_;
+    enum class Property { material, size, label };
+    Property property_ = Property::material;
+    std::string tracerName_;
     int tracer_ = -1;
     double split_ = 0.0;
     Vec3 up_ = Vec3::UnitZ();
@@ -161,6 +169,7 @@ class MixingFunction final : public FunctionObject {
     std::vector<std::uint8_t> labels_; ///< by id: 1 the tracer
     bool labelled_ = false;
     std::vector<double> count_, tracer_count_;
+    std::vector<std::size_t> inGrid_; ///< the particles in the grid at the record
     std::vector<double> times_, lacey_;
 };
 
