@@ -155,21 +155,4 @@ inline bool meshAndRun(const std::filesystem::path& dir) {
     return true;
 }
 
-/// The numeric rows of a whitespace-column file ('#' lines skipped).
-inline std::vector<std::vector<double>> readRows(const std::filesystem::path& f) {
-    std::vector<std::vector<double>> rows;
-    std::ifstream in(f);
-    std::string line;
-    while (std::getline(in, line)) {
-        if (line.empty() || line[0] == '#') continue;
-        std::istringstream s(line);
-        std::vector<double> r;
-        double v;
-        while (s >> v)
-            r.push_back(v);
-        if (!r.empty()) rows.push_back(r);
-    }
-    return rows;
-}
-
 } // namespace demtest

@@ -63,16 +63,19 @@ inline void runWithFunction(dem::Simulation& s, dem::FunctionObject& f,
     f.end(s);
 }
 
-/// The numbers of each data line (not '#') of a whitespace-columned file.
-inline std::vector<std::vector<double>> dataLines(const std::filesystem::path& file) {
-    std::ifstream in(file);
+/// The numeric rows of a whitespace-column file ('#' lines skipped).
+inline std::vector<std::vector<double>> readRows(const std::filesystem::path& f) {
     std::vector<std::vector<double>> rows;
-    for (std::string line; std::getline(in, line);) {
+    std::ifstream in(f);
+    std::string line;
+    while (std::getline(in, line)) {
         if (line.empty() || line[0] == '#') continue;
-        std::istringstream l(line);
-        rows.emplace_back();
-        for (double x; l >> x;)
-            rows.back().push_back(x);
+        std::istringstream s(line);
+        std::vector<double> r;
+        double v;
+        while (s >> v)
+            r.push_back(v);
+        if (!r.empty()) rows.push_back(r);
     }
     return rows;
 }

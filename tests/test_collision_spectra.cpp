@@ -67,21 +67,6 @@ std::size_t binOf(const EnergySpectrum& s, double e) {
     return b;
 }
 
-/// Rows of numbers in a .dat file ('#' lines skipped).
-std::vector<std::vector<double>> readRows(const fs::path& file) {
-    std::ifstream in(file);
-    std::vector<std::vector<double>> rows;
-    for (std::string line; std::getline(in, line);) {
-        if (line.empty() || line[0] == '#') continue;
-        std::istringstream ss(line);
-        std::vector<double> row;
-        for (double v; ss >> v;)
-            row.push_back(v);
-        rows.push_back(row);
-    }
-    return rows;
-}
-
 } // namespace
 
 TEST(EnergySpectrum, BinsAreLogarithmicAndCountsAtLeastSumFromTheTop) {
@@ -166,19 +151,19 @@ TEST(CollisionSpectra, DroppedBallsDissipateMghTimesOneMinusESquared) {
 
     // on disk: the spectrum's rate at the lowest first bounce's edge is 3 per window
     const fs::path out = dir / "postProcessing/spectra/0";
-    const auto spec = readRows(out / "spectrum_grain-wall_floor.dat");
+    const auto spec = demtest::readRows(out / "spectrum_grain-wall_floor.dat");
     ASSERT_EQ(spec.size(), diss.bins());
     const std::size_t b1 = binOf(diss, e1);
     ASSERT_EQ(spec[b1].size(), 5u);
     EXPECT_NEAR(spec[b1][0], diss.lowerEdge(b1), 1e-9 * e1);
     EXPECT_NEAR(spec[b1][1], 3.0 / s->time(), 1e-6);
-    const auto hist = readRows(out / "histogram_grain-wall_floor.dat");
+    const auto hist = demtest::readRows(out / "histogram_grain-wall_floor.dat");
     ASSERT_EQ(hist.size(), diss.bins());
     EXPECT_EQ(hist[b1][2], 1.0);
     EXPECT_NEAR(hist[b1][3], diss.energy(b1), 1e-9 * e1);
     // the time series: a line per interval from the first collision on (at 0.09 s); the
     // collisions it counts add up
-    const auto series = readRows(out / "grain-wall_floor.dat");
+    const auto series = demtest::readRows(out / "grain-wall_floor.dat");
     ASSERT_GE(series.size(), 9u);
     double counted = 0.0;
     for (const auto& row : series)
@@ -255,9 +240,9 @@ TEST(CollisionSpectra, WithoutIntervalTheSpectraAreWrittenAtTheEnd) {
     const fs::path dir = demtest::freshDir("collisionSpectra_noInterval");
     runAndEnd(*s, f, dir, 0.05);
     const fs::path out = dir / "postProcessing/spectra/0";
-    const auto series = readRows(out / "grain-wall_floor.dat");
+    const auto series = demtest::readRows(out / "grain-wall_floor.dat");
     EXPECT_GT(series.size(), 100u);
-    const auto hist = readRows(out / "histogram_grain-wall_floor.dat");
+    const auto hist = demtest::readRows(out / "histogram_grain-wall_floor.dat");
     double counted = 0.0;
     for (const auto& row : hist)
         counted += row[2];

@@ -33,11 +33,11 @@ std::unique_ptr<FunctionObject> function(const std::string& name, const std::str
 }
 
 std::vector<double> firstLine(const fs::path& file) {
-    const auto rows = demtest::dataLines(file);
+    const auto rows = demtest::readRows(file);
     return rows.empty() ? std::vector<double>{} : rows.front();
 }
 std::vector<double> lastLine(const fs::path& file) {
-    const auto rows = demtest::dataLines(file);
+    const auto rows = demtest::readRows(file);
     return rows.empty() ? std::vector<double>{} : rows.back();
 }
 
@@ -118,7 +118,7 @@ TEST(ResidenceTime, RegionContentsToAnOutletSpreadAsTheirPlaces) {
     const double var = (x1 - x0) * (x1 - x0) / (12 * u * u) * (1.0 - 1.0 / (n * n));
     EXPECT_NEAR(sum[2], var, 0.02 * var);
     // E(t) integrates to one over the histogram
-    const auto rows = demtest::dataLines(dir / "postProcessing/rtd/0/rtd.dat");
+    const auto rows = demtest::readRows(dir / "postProcessing/rtd/0/rtd.dat");
     ASSERT_EQ(rows.size(), 40u);
     const double width = 2.0 * rows[0][0];
     double integral = 0.0;

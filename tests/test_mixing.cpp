@@ -108,7 +108,7 @@ TEST(Mixing, LayeredBedIsZeroAndShuffledLabelsNearOne) {
     byLabel->end(*s);
     for (const char* sub : {"a", "b"}) {
         // time lacey intensity variance segregated random fraction cells particles
-        const auto rows = demtest::dataLines(dir / sub / "postProcessing/mix/0/mixing.dat");
+        const auto rows = demtest::readRows(dir / sub / "postProcessing/mix/0/mixing.dat");
         ASSERT_EQ(rows.size(), 2u) << sub; // the start and the step after the shuffle
         EXPECT_NEAR(rows[0][1], 0.0, 1e-12) << sub;
         EXPECT_NEAR(rows[0][2], 1.0, 1e-12) << sub;
@@ -118,8 +118,8 @@ TEST(Mixing, LayeredBedIsZeroAndShuffledLabelsNearOne) {
         EXPECT_NEAR(rows[1][1], 1.0, 4.0 * band) << sub;
     }
     // the two tracers are the same particles
-    EXPECT_EQ(demtest::dataLines(dir / "a/postProcessing/mix/0/mixing.dat")[1],
-              demtest::dataLines(dir / "b/postProcessing/mix/0/mixing.dat")[1]);
+    EXPECT_EQ(demtest::readRows(dir / "a/postProcessing/mix/0/mixing.dat")[1],
+              demtest::readRows(dir / "b/postProcessing/mix/0/mixing.dat")[1]);
 }
 
 TEST(Mixing, SegregationIndexBySize) {
@@ -138,7 +138,7 @@ TEST(Mixing, SegregationIndexBySize) {
     f->start(*s, dir);
     f->maybeExecute(*s, true);
     // heights from the lowest (0.1): small 0.1 on average, large 0.7, all 0.4
-    const auto rows = demtest::dataLines(dir / "postProcessing/mix/0/mixing.dat");
+    const auto rows = demtest::readRows(dir / "postProcessing/mix/0/mixing.dat");
     ASSERT_EQ(rows.size(), 1u);
     ASSERT_EQ(rows[0].size(), 10u);
     EXPECT_NEAR(rows[0][9], (0.7 - 0.1) / 0.4, 1e-12);

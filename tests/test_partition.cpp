@@ -103,7 +103,7 @@ TEST(Partition, OutletRecordGivesItsCutAndProbableError) {
     demtest::runWithFunction(*s, *f, dir, 2e-5);
     ASSERT_EQ(s->particles.size(), 0u); // all taken out at the first step
     // d25 d50 d75 Ep imperfection alpha d50c C rms undersizeRecovery oversizeRecovery efficiency
-    const auto rows = demtest::dataLines(dir / "postProcessing/screen/0/summary.dat");
+    const auto rows = demtest::readRows(dir / "postProcessing/screen/0/summary.dat");
     ASSERT_EQ(rows.size(), 1u);
     const std::vector<double>& r = rows[0];
     ASSERT_EQ(r.size(), 12u);

@@ -237,8 +237,8 @@ TEST(Restart, WornMillSurfaceContinuesBitForBit) {
     for (const char* field : {"position", "velocity", "angularVelocity"})
         EXPECT_TRUE(readDataset(fa, field) == readDataset(fb, field)) << field;
     // the wear books and the surface: the same last line, and it did wear and move
-    const auto la = demtest::dataLines(a / "postProcessing/wear/0/wear.dat").back();
-    const auto lb = demtest::dataLines(b / "postProcessing/wear/0.04/wear.dat").back();
+    const auto la = demtest::readRows(a / "postProcessing/wear/0/wear.dat").back();
+    const auto lb = demtest::readRows(b / "postProcessing/wear/0.04/wear.dat").back();
     EXPECT_EQ(la, lb);
     ASSERT_EQ(la.size(), 5u);
     EXPECT_GT(la[1], 0.0);  // abraded
