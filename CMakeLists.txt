@@ -16,6 +16,9 @@ option(DEM_BUILD_TESTS "Build the GoogleTest suite" ON)
 # tests alone, so it compiles those alone.
 set(DEM_TEST_LABELS "" CACHE STRING "ctest labels of the tests to build (empty: all)")
 option(DEM_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+# libFuzzer harnesses of the readers (tests/fuzz/, tools/fuzz/run.sh): clang only, demCore
+# instrumented for coverage with AddressSanitizer and UndefinedBehaviorSanitizer
+option(DEM_FUZZ "Build the libFuzzer harnesses (needs clang)" OFF)
 # sqrt() need not set errno (nothing reads it): without this the compiler would not vectorise
 # loops with square roots, as the batched contact kernels have (contact/ContactBatch.hpp). No
 # fused multiply-adds either (they round once where a multiply and an add round twice): then the
@@ -34,6 +37,14 @@ endif()
 set(DEM_WARNINGS -Wall -Wextra -Wpedantic)
 if(DEM_WERROR)
   list(APPEND DEM_WARNINGS -Werror)
+endif()
+if(DEM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "DEM_FUZZ needs clang (CXX=clang++ CC=clang); tools/fuzz/run.sh sets it")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 if(DEM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -62,6 +73,9 @@ add_subdirectory(demCore)
 add_subdirectory(coupling)
 if(DEM_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(DEM_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(DEM_BUILD_BENCH)
   find_package(benchmark QUIET)

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <omp.h>
 #include <set>
@@ -99,7 +100,7 @@ void CaseRun::start() {
         }
     }
     if (!opt.restart) {
-        snaps.write(sim.particles, sim.time(), sim.stepCount());
+        writeSnapshot();
         for (auto& f : rc.functions)
             f->maybeExecute(sim, true);
     }
@@ -165,6 +166,28 @@ fs::path CaseRun::functionStatePath(const std::string& name, std::uint64_t step)
     return c.dir / "restart" / ("state_" + name + s);
 }
 
+void CaseRun::writeSnapshot() {
+    try {
+        snaps.write(sim.particles, sim.time(), sim.stepCount());
+    } catch (const RunError& e) {
+        throw RunError(e.what() + whatIsIntact());
+    }
+}
+
+std::string CaseRun::whatIsIntact() const {
+    std::string s = "\n  The run stops here at t = " + timeName(sim.time()) + " s. Intact: ";
+    std::ifstream latest(c.dir / "restart" / "latest");
+    std::string name;
+    if (latest >> name && fs::exists(c.dir / "restart" / name))
+        s += "the restart restart/" + name;
+    else
+        s += "no restart yet";
+    if (!snaps.snapshots().empty())
+        s += ", the snapshots up to t = " + timeName(snaps.snapshots().back().time) +
+             " s (particles/particles.xdmf lists them)";
+    return s + ". Free space (or raise the file-size limit) and continue with -restart.";
+}
+
 void CaseRun::saveRestart() {
     // the functions' states first: the restart file that names them is written last
     fs::create_directories(c.dir / "restart");
@@ -177,7 +200,11 @@ void CaseRun::saveRestart() {
         extras[kShapeKeys[k]] = shapeCount[k];
     for (const auto& e : sim.exchanges)
         e->save(extras);
-    writeRestart(c.dir / "restart", sim, extras);
+    try {
+        writeRestart(c.dir / "restart", sim, extras);
+    } catch (const RunError& e) {
+        throw RunError(e.what() + whatIsIntact());
+    }
     // the functions' states of the restart files that were dropped go too
     std::set<std::string> kept;
     std::error_code ec;
@@ -213,7 +240,7 @@ bool CaseRun::advanceTo(double tEnd) {
         }
         const double t = sim.time();
         if (t >= nextSnap - eps) {
-            snaps.write(sim.particles, t, sim.stepCount());
+            writeSnapshot();
             nextSnap = nextMultiple(t, rc.particlesInterval);
         }
         if (t >= nextRestart - eps) {
@@ -250,7 +277,7 @@ bool CaseRun::advanceTo(double tEnd) {
         }
         if (const int sig = opt.stopOnSignal ? stopSignal() : 0) {
             saveRestart();
-            snaps.write(sim.particles, t, sim.stepCount());
+            writeSnapshot();
             sim.closeCollisions();
             for (auto& f : rc.functions)
                 f->end(sim);
@@ -266,7 +293,7 @@ bool CaseRun::advanceTo(double tEnd) {
 int CaseRun::finish() {
     if (opt.terminal && !opt.quiet) std::fprintf(stdout, "\n");
 
-    snaps.write(sim.particles, sim.time(), sim.stepCount());
+    writeSnapshot();
     saveRestart();
     sim.closeCollisions();
     for (auto& f : rc.functions)

@@ -28,6 +28,11 @@ class CaseRun {
     void saveRestart();
 
   private:
+    /// Writes the step's snapshot; a failed write (a full disk) stops the run saying what of
+    /// its outputs is intact.
+    void writeSnapshot();
+    /// The end of a failed write's message: the last complete restart and snapshot.
+    std::string whatIsIntact() const;
     /// Says how much the snapshots still to come will take (at the size of the last one) and
     /// warns when that is more than the case's disk has free.
     void sayOutputVolume() const;

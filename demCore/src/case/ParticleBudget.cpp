@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <random>
 
 namespace dem {
@@ -19,7 +20,13 @@ double ParticleBudget::physicalMemory() {
 
 double ParticleBudget::limit() {
     const double memory = physicalMemory();
-    return memory > 0 ? std::min(kCap, memory / kBytesPerParticle) : kCap;
+    double most = memory > 0 ? std::min(kCap, memory / kBytesPerParticle) : kCap;
+    if (const char* env = std::getenv("DEM_MAX_PARTICLES")) {
+        char* end = nullptr;
+        const double user = std::strtod(env, &end);
+        if (end != env && *end == '\0' && user >= 0) most = std::min(most, user);
+    }
+    return most;
 }
 
 double ParticleBudget::meanVolume(const SizeDistribution& sizes) {
@@ -33,13 +40,18 @@ double ParticleBudget::meanVolume(const SizeDistribution& sizes) {
     return kPi / 6.0 * sum / kDraws;
 }
 
+bool ParticleBudget::limitFromEnvironment() {
+    return std::getenv("DEM_MAX_PARTICLES") != nullptr;
+}
+
 void ParticleBudget::check(const Dict& d, const std::string& key, double n,
                            const std::string& what) {
     const double most = limit();
     if (!(n <= most)) // a NaN fails too
         d.fail(key, "at most " + shortNumber(most) + " particles (the cap " + shortNumber(kCap) +
                         ", and this machine's " + shortNumber(physicalMemory() / 1073741824.0) +
-                        " GiB at about 1 KiB a particle)" +
+                        " GiB at about 1 KiB a particle" +
+                        (limitFromEnvironment() ? ", DEM_MAX_PARTICLES" : "") + ")" +
                         (what.empty() ? std::string() : "; " + what + " " + shortNumber(n)));
 }
 

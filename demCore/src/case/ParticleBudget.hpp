@@ -5,6 +5,7 @@
 // The limit is the smaller of a fixed cap (5e7 particles, the most a run on one machine is
 // meant for) and the machine's physical memory at kBytesPerParticle a particle (a sphere with
 // its share of the neighbour list, contact history and outputs; a dense bed uses about that).
+// The environment variable DEM_MAX_PARTICLES lowers it (a shared machine's quota, a fuzzer).
 #pragma once
 
 #include "creation/SizeDistribution.hpp"
@@ -21,6 +22,8 @@ struct ParticleBudget {
     static constexpr double kBytesPerParticle = 1024;
     /// The most particles a case may make on this machine.
     static double limit();
+    /// Whether DEM_MAX_PARTICLES is set (the message says so).
+    static bool limitFromEnvironment();
     /// The machine's physical memory, bytes (0 if it cannot be read).
     static double physicalMemory();
     /// The mean particle volume of a size distribution (m^3), from a fixed sample of draws.

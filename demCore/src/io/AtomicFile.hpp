@@ -2,6 +2,7 @@
 // directory, is flushed to disk, then renamed over the target (rename is atomic on POSIX).
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -14,8 +15,10 @@ std::filesystem::path temporaryPathFor(const std::filesystem::path& target);
 /// fsyncs `tmp`, renames it to `target` and fsyncs the directory.
 void commitFile(const std::filesystem::path& tmp, const std::filesystem::path& target);
 
-/// Writes `content` to `target` atomically.
+/// Writes `content` to `target` atomically; throws RunError naming the target and the system's
+/// reason (a full disk: "No space left on device") and leaves no temporary behind.
 void writeFileAtomically(const std::filesystem::path& target, const std::string& content);
+void writeFileAtomically(const std::filesystem::path& target, const char* data, std::size_t size);
 
 /// Formats a time the way OpenFOAM names time directories (shortest form: 0, 0.5, 1e-05).
 std::string timeName(double t);

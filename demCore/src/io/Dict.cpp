@@ -216,8 +216,14 @@ bool Dict::isList(const std::string& key) const {
 std::vector<std::string> Dict::keys() const {
     std::vector<std::string> out;
     if (!node_.IsMap()) return out;
-    for (const auto& kv : node_)
-        out.push_back(kv.first.as<std::string>());
+    for (const auto& kv : node_) {
+        // YAML allows a list or a mapping as a key ("{[a]: 1}", "? [a]"); a case never does
+        if (!kv.first.IsScalar())
+            throw CaseError(where() + ": in '" + (path_.empty() ? std::string("the file") : path_) +
+                            "', a key that is not a name (a list or mapping used as a key; " +
+                            "check the brackets)");
+        out.push_back(kv.first.Scalar());
+    }
     return out;
 }
 

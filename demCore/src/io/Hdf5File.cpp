@@ -3,21 +3,25 @@
 #include "core/Error.hpp"
 #include "io/AtomicFile.hpp"
 
+#include <vector>
+
 namespace dem {
 
 namespace fs = std::filesystem;
 
 Hdf5Output::Hdf5Output(fs::path target) : target_(std::move(target)) {
-    tmp_ = target_.parent_path() / ("." + target_.filename().string() + ".tmp");
-    file_ = H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-    if (file_ < 0) throw RunError("HDF5: cannot create " + tmp_.string());
+    // Built in memory (HDF5's core driver, no backing store) and put on disk by our own atomic
+    // writer, which checks every write: HDF5 writing to a full disk itself fails at its close,
+    // keeps the file open inside the library, and crashes closing it again at exit.
+    const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+    H5Pset_fapl_core(fapl, 4 << 20, 0);
+    file_ = H5Fcreate(target_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+    H5Pclose(fapl);
+    if (file_ < 0) throw RunError("HDF5: cannot create " + target_.string() + " in memory");
 }
 
 Hdf5Output::~Hdf5Output() {
-    if (file_ < 0) return;
-    H5Fclose(file_);
-    std::error_code ec;
-    fs::remove(tmp_, ec);
+    if (file_ >= 0) H5Fclose(file_);
 }
 
 void Hdf5Output::dataset(const char* name, hid_t type, const void* data, std::size_t n, int comps) {
@@ -31,7 +35,8 @@ void Hdf5Output::dataset(const char* name, hid_t type, const void* data, std::si
     }
     H5Sclose(space);
     if (st < 0)
-        throw RunError(std::string("HDF5: cannot write dataset ") + name + " to " + tmp_.string());
+        throw RunError(std::string("HDF5: cannot write dataset ") + name + " of " +
+                       target_.string() + " (out of memory?)");
 }
 
 void Hdf5Output::write(const char* name, const double* data, std::size_t n, int comps) {
@@ -69,10 +74,15 @@ void Hdf5Output::attribute(const char* name, unsigned long long v) {
 }
 
 void Hdf5Output::commit() {
-    const herr_t st = H5Fclose(file_);
+    herr_t st = H5Fflush(file_, H5F_SCOPE_GLOBAL);
+    const ssize_t size = st < 0 ? -1 : H5Fget_file_image(file_, nullptr, 0);
+    std::vector<char> image(size > 0 ? static_cast<std::size_t>(size) : 0);
+    if (size > 0 && H5Fget_file_image(file_, image.data(), image.size()) != size) st = -1;
+    H5Fclose(file_);
     file_ = -1;
-    if (st < 0) throw RunError("HDF5: cannot close " + tmp_.string());
-    commitFile(tmp_, target_);
+    if (st < 0 || size <= 0)
+        throw RunError("HDF5: cannot build " + target_.string() + " (out of memory?)");
+    writeFileAtomically(target_, image.data(), image.size());
 }
 
 } // namespace dem

@@ -1,5 +1,7 @@
-// An HDF5 file written atomically: datasets go to a temporary sibling, and commit() moves it
-// over the target, so a reader (ParaView, a restart) never meets a half-written file.
+// An HDF5 file written atomically: datasets are built in memory, and commit() writes the file's
+// image to a temporary sibling and renames it over the target (writeFileAtomically), so a
+// reader (ParaView, a restart) never meets a half-written file, and a full disk is one checked
+// write that fails with the system's reason.
 #pragma once
 
 #include "core/Types.hpp"
@@ -16,7 +18,7 @@ namespace dem {
 class Hdf5Output {
   public:
     explicit Hdf5Output(std::filesystem::path target);
-    ~Hdf5Output(); ///< without commit(): the temporary file is removed
+    ~Hdf5Output(); ///< without commit(): nothing is written
     Hdf5Output(const Hdf5Output&) = delete;
     Hdf5Output& operator=(const Hdf5Output&) = delete;
 
@@ -34,7 +36,7 @@ class Hdf5Output {
 
   private:
     void dataset(const char* name, hid_t type, const void* data, std::size_t n, int comps);
-    std::filesystem::path target_, tmp_;
+    std::filesystem::path target_;
     hid_t file_ = -1;
 };
 

@@ -96,6 +96,13 @@ std::vector<Triangle> readStl(const fs::path& file) {
     const std::string data = slurp(file);
     std::vector<Triangle> out = looksBinary(data) ? parseBinary(data) : parseAscii(file, data);
     if (out.empty()) throw CaseError(file.string() + ": the STL file holds no triangles");
+    // a binary file can hold NaN or infinite floats (an ASCII one overflowing numbers): a wall
+    // with such a vertex would turn every force it touches into NaN
+    for (std::size_t t = 0; t < out.size(); ++t)
+        for (const Vec3& v : out[t])
+            if (!v.allFinite())
+                throw CaseError(file.string() + ": triangle " + std::to_string(t + 1) +
+                                " has a vertex that is not a finite number");
     return out;
 }
 

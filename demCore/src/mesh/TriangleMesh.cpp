@@ -330,11 +330,14 @@ void TriangleMesh::gather(const Vec3& c, double reach, std::vector<std::int32_t>
     for (int k = 0; k < 3; ++k)
         if (c[k] + reach < lo_[k] || c[k] - reach > hi_[k]) return;
     std::array<int, 3> i0, i1;
+    // clamped before the conversion: a far or huge query is outside int's range
+    auto index = [&](double at, int k) {
+        return static_cast<int>(
+            std::clamp(std::floor((at - lo_[k]) / cell_), 0.0, static_cast<double>(dims_[k] - 1)));
+    };
     for (int k = 0; k < 3; ++k) {
-        i0[k] = std::clamp(static_cast<int>(std::floor((c[k] - reach - lo_[k]) / cell_)), 0,
-                           dims_[k] - 1);
-        i1[k] = std::clamp(static_cast<int>(std::floor((c[k] + reach - lo_[k]) / cell_)), 0,
-                           dims_[k] - 1);
+        i0[k] = index(c[k] - reach, k);
+        i1[k] = index(c[k] + reach, k);
     }
     // a triangle spanning several cells is met more than once, so each query stamps what it has
     // seen (per thread; the stamp is unique per query, so one array serves every mesh)

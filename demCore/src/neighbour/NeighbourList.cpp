@@ -1,5 +1,7 @@
 #include "neighbour/NeighbourList.hpp"
 
+#include "core/Error.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <omp.h>
@@ -156,17 +158,26 @@ void NeighbourList::buildPairs(const ParticleStore& p, const std::vector<Vec3>& 
         ++levels[L].count;
     }
     const Vec3 ext = hi - lo;
+    // the caller stops a run at its first non-finite position (needsRebuild); a cell size
+    // from NaN or infinity would never converge below
+    if (!ext.allFinite() || !(h0 > 0))
+        throw RunError("neighbour list: particle positions or radii are not finite numbers");
     std::size_t totalCells = 0;
     for (int L = 0; L < nLevels; ++L) {
         Level& lv = levels[L];
         lv.h = h0 * std::ldexp(1.0, L);
         if (lv.count == 0) continue;
         // a sparse level in a large domain would need many empty cells: coarsen it instead
+        // counted in doubles first: a particle flung far (a blow-up, a corrupt restart) makes
+        // the extent too large for a cell count in integers
         for (;;) {
-            lv.nx = static_cast<long>(ext.x() / lv.h) + 1;
-            lv.ny = static_cast<long>(ext.y() / lv.h) + 1;
-            lv.nz = static_cast<long>(ext.z() / lv.h) + 1;
-            if (static_cast<double>(lv.nx) * lv.ny * lv.nz <= 4.0 * lv.count + 64.0) break;
+            const double nx = std::floor(ext.x() / lv.h) + 1, ny = std::floor(ext.y() / lv.h) + 1,
+                         nz = std::floor(ext.z() / lv.h) + 1;
+            if (nx * ny * nz <= 4.0 * lv.count + 64.0) {
+                lv.nx = static_cast<long>(nx), lv.ny = static_cast<long>(ny);
+                lv.nz = static_cast<long>(nz);
+                break;
+            }
             lv.h *= 2.0;
         }
         lv.cellBase = totalCells;

@@ -3,10 +3,15 @@
 #include "core/Error.hpp"
 #include "io/AtomicFile.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <set>
 #include <sstream>
 #include <type_traits>
 #include <unordered_map>
@@ -23,8 +28,8 @@ const auto& kMagic = kRestartMagic;
 /// it in memory).
 class Out {
   public:
-    explicit Out(const fs::path& file) : path_(file), f_(std::fopen(file.c_str(), "wb")) {
-        if (!f_) throw RunError("cannot write " + file.string());
+    explicit Out(const fs::path& file) : f_(std::fopen(file.c_str(), "wb")) {
+        if (!f_) throw RunError(std::strerror(errno));
     }
     ~Out() {
         if (f_) std::fclose(f_);
@@ -42,19 +47,21 @@ class Out {
         raw(s.data(), s.size());
     }
     void raw(const void* p, std::size_t n) {
-        if (n && std::fwrite(p, 1, n, f_) != n) ok_ = false;
+        if (n && ok_ && std::fwrite(p, 1, n, f_) != n) ok_ = false, errno_ = errno;
     }
-    /// Closes the file; throws if any write failed.
+    /// Closes the file (its data on disk); throws if any write failed, saying why.
     void close() {
-        const bool closed = std::fclose(f_) == 0;
+        if (ok_ && (std::fflush(f_) != 0 || ::fsync(::fileno(f_)) != 0))
+            ok_ = false, errno_ = errno;
+        if (std::fclose(f_) != 0 && ok_) ok_ = false, errno_ = errno;
         f_ = nullptr;
-        if (!closed || !ok_) throw RunError("cannot write " + path_.string() + " (disk full?)");
+        if (!ok_) throw RunError(std::strerror(errno_));
     }
 
   private:
-    fs::path path_;
     std::FILE* f_;
     bool ok_ = true;
+    int errno_ = 0;
 };
 
 /// Reads straight from the file, checking every length against what is left of it.
@@ -161,10 +168,11 @@ void writeRestart(const fs::path& dir, const Simulation& sim, const RestartExtra
     const fs::path tmp = temporaryPathFor(dir / name);
     try {
         writeRestartData(tmp, sim, extras);
-    } catch (...) {
+    } catch (const RunError& e) {
         std::error_code ec;
         fs::remove(tmp, ec);
-        throw;
+        throw RunError("cannot write the restart " + (dir / name).string() + ": " + e.what() +
+                       " (a full disk or a file-size limit)");
     }
     commitFile(tmp, dir / name);
     writeFileAtomically(dir / "latest", std::string(name) + "\n");
@@ -263,6 +271,68 @@ fs::path latestRestart(const fs::path& dir) {
     return dir / name;
 }
 
+namespace {
+
+/// What a sound particle state has (a restart's arrays are read as they are: a damaged file
+/// could hold anything): known materials and shapes, positive finite sizes and masses, finite
+/// motion, unit orientations, distinct ids below the next one to be issued.
+void checkParticles(const fs::path& file, const ParticleStore& p, std::size_t materials,
+                    std::int64_t nextId) {
+    auto corrupt = [&](const std::string& what, std::size_t i) {
+        throw RunError(file.string() + ": restart file is corrupt (particle " + std::to_string(i) +
+                       ": " + what + ")");
+    };
+    for (const ShapeEntry& s : p.shapes) {
+        const ShapeProperties& pr = s.properties;
+        if (!s.geometry.problem().empty() || !(pr.volume > 0) || !(pr.boundingRadius > 0) ||
+            !pr.principalInertia.allFinite() || !std::isfinite(pr.turningCompliance) ||
+            !std::isfinite(pr.volume + pr.boundingRadius + pr.equivalentDiameter))
+            throw RunError(file.string() + ": restart file is corrupt (a shape)");
+    }
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.type[i] < 0 || static_cast<std::size_t>(p.type[i]) >= materials)
+            corrupt("material index", i);
+        if (p.shape[i] < -1 || p.shape[i] >= static_cast<std::int32_t>(p.shapes.size()))
+            corrupt("shape index", i);
+        if (!(p.radius[i] > 0 && p.radius[i] < 1e6) || !(p.mass[i] > 0 && p.mass[i] < 1e300) ||
+            !(p.invMass[i] >= 0 && p.invMass[i] < 1e300) ||
+            !(p.invInertia[i] >= 0 && p.invInertia[i] < 1e300))
+            corrupt("size or mass", i);
+        if (!p.x[i].allFinite() || !p.v[i].allFinite() || !p.omega[i].allFinite() ||
+            !p.force[i].allFinite() || !p.torque[i].allFinite() || !p.fluidForce[i].allFinite() ||
+            !p.fluidTorque[i].allFinite())
+            corrupt("a position, velocity or load that is not a finite number", i);
+        if (!(std::abs(p.q[i].norm() - 1.0) < 1e-6)) corrupt("orientation", i);
+        if (p.id[i] < 0 || p.id[i] >= nextId) corrupt("id", i);
+    }
+    std::vector<ParticleId> ids(p.id);
+    std::sort(ids.begin(), ids.end());
+    if (std::adjacent_find(ids.begin(), ids.end()) != ids.end())
+        throw RunError(file.string() + ": restart file is corrupt (two particles share an id)");
+}
+
+/// Every material among the restart's particles meets the others and the walls through a law
+/// of the case (a case read afresh checks the same for the particles it makes).
+void checkInteractions(const fs::path& file, const ParticleStore& p, const Simulation& sim) {
+    std::set<int> mats(p.type.begin(), p.type.end()), walls;
+    for (const auto& w : sim.walls)
+        walls.insert(w->material());
+    for (int a : mats) {
+        for (int b : mats)
+            if (!sim.law(std::min(a, b), std::max(a, b)))
+                throw RunError(file.string() + ": the restart has particles of " +
+                               sim.materials[a].name + " and " + sim.materials[b].name +
+                               ", and the case has no interaction between them");
+        for (int w : walls)
+            if (!sim.law(a, w))
+                throw RunError(file.string() + ": the restart has particles of " +
+                               sim.materials[a].name + ", and the case has no interaction of " +
+                               "them with the walls' " + sim.materials[w].name);
+    }
+}
+
+} // namespace
+
 void readRestart(const fs::path& file, Simulation& sim, RestartExtras& extras) {
     In in(file);
     char magic[16];
@@ -277,6 +347,8 @@ void readRestart(const fs::path& file, Simulation& sim, RestartExtras& extras) {
     const auto step = in.pod<std::uint64_t>();
     const double time = in.pod<double>();
     const double dt = in.pod<double>();
+    if (!std::isfinite(time) || !(dt > 0 && dt < 1e300))
+        throw RunError(file.string() + ": restart file is corrupt (time or time step)");
     if (dt != sim.dt)
         std::cerr << "Warning: time step changed on restart (" << dt << " -> " << sim.dt
                   << "); the run will not match an uninterrupted one bit for bit.\n";
@@ -304,11 +376,16 @@ void readRestart(const fs::path& file, Simulation& sim, RestartExtras& extras) {
     in.into(p.torque);
     in.into(p.fluidForce);
     in.into(p.fluidTorque);
+    checkParticles(file, p, sim.materials.size(), nextId);
+    checkInteractions(file, p, sim);
     p.setNextId(nextId);
     sim.particles = std::move(p);
 
     const double skin = in.pod<double>();
     const auto xRef = in.vec<Vec3>();
+    if (!(skin > 0 && skin < 1e300) || xRef.size() != sim.particles.size() ||
+        !std::all_of(xRef.begin(), xRef.end(), [](const Vec3& v) { return v.allFinite(); }))
+        throw RunError(file.string() + ": restart file is corrupt (neighbour list)");
     const auto contacts = in.vec<ContactRecordIO>();
     const auto hints = in.vec<NarrowPhaseHint>();
     const double hintTravel = in.pod<double>();

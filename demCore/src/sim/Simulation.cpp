@@ -203,10 +203,12 @@ void Simulation::sortByCell() {
     }
     double h = 2.0 * rMax + skin;
     const Vec3 ext = hi - lo;
+    // counted in doubles: a particle flung far makes the extent too large for integers
     auto cells = [&](double c) {
-        return (static_cast<double>(static_cast<long>(ext.x() / c) + 1) *
-                (static_cast<long>(ext.y() / c) + 1) * (static_cast<long>(ext.z() / c) + 1));
+        return (std::floor(ext.x() / c) + 1) * (std::floor(ext.y() / c) + 1) *
+               (std::floor(ext.z() / c) + 1);
     };
+    if (!ext.allFinite() || !(h > 0)) return; // the step's blow-up check names the particles
     while (cells(h) > 2.0 * static_cast<double>(n))
         h *= 2.0;
     const long nx = static_cast<long>(ext.x() / h) + 1, ny = static_cast<long>(ext.y() / h) + 1;
