@@ -811,3 +811,85 @@ TEST(Outputs, SnapshotsCarryTheShapeOfEveryParticle) {
     const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> S(t.data() + 9);
     EXPECT_NEAR((S - 0.0025 * Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-18);
 }
+
+namespace {
+
+/// A dataset read as doubles (HDF5 converts single precision), and its stored value size.
+std::vector<double> readAsDouble(const fs::path& file, const char* name, std::size_t* bytes,
+                                 int* filters) {
+    H5Id f{H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
+    H5Id ds{H5Dopen2(f, name, H5P_DEFAULT), H5Dclose};
+    H5Id ty{H5Dget_type(ds), H5Tclose};
+    H5Id sp{H5Dget_space(ds), H5Sclose};
+    H5Id pl{H5Dget_create_plist(ds), H5Pclose};
+    if (bytes) *bytes = H5Tget_size(ty);
+    if (filters) *filters = H5Pget_nfilters(pl);
+    std::vector<double> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(sp)));
+    H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+    return v;
+}
+
+} // namespace
+
+TEST(Outputs, CompactSnapshotsHoldTheChosenFieldsInSinglePrecisionCompressed) {
+    quietHdf5();
+    const std::string time = "  endTime: 0.01\n";
+    const fs::path full = demtest::freshDir("outputs_full"),
+                   compact = demtest::freshDir("outputs_compact");
+    writeText(full / "dem.yaml", tinyCase(time, "  particles: {interval: 0.005}\n"));
+    writeText(compact / "dem.yaml",
+              tinyCase(time, "  particles: {interval: 0.005, precision: single, compression: 4,\n"
+                             "              fields: [velocity, id]}\n"
+                             "  restart: {interval: 0.005}\n"));
+    ASSERT_EQ(runDem(full), 0) << readText(full / "log.txt");
+    ASSERT_EQ(runDem(compact), 0) << readText(compact / "log.txt");
+
+    auto snapshotsOf = [](const fs::path& dir) {
+        std::vector<std::string> names;
+        for (const auto& e : fs::directory_iterator(dir / "particles"))
+            if (isSnapshotName(e.path().filename().string()))
+                names.push_back(e.path().filename().string());
+        std::sort(names.begin(), names.end());
+        return names;
+    };
+    const std::vector<std::string> before = snapshotsOf(compact);
+    ASSERT_EQ(before, snapshotsOf(full));
+    ASSERT_EQ(before.size(), 3u) << "t = 0, 0.005, 0.01";
+    const fs::path a = full / "particles" / before[1], b = compact / "particles" / before[1];
+    H5Id f{H5Fopen(b.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
+    for (const char* kept : {"position", "radius", "velocity", "id", "connectivity"})
+        EXPECT_GT(H5Lexists(f, kept, H5P_DEFAULT), 0) << kept;
+    for (const char* dropped : {"angularVelocity", "orientation", "force", "type", "halfAxes",
+                                "exponents", "shapeTensor"})
+        EXPECT_EQ(H5Lexists(f, dropped, H5P_DEFAULT), 0) << dropped;
+
+    // single precision: the double run's values rounded to the nearest float, no more
+    std::size_t bytes = 0;
+    int filters = 0;
+    const auto xa = readAsDouble(a, "position", nullptr, nullptr);
+    const auto xb = readAsDouble(b, "position", &bytes, &filters);
+    EXPECT_EQ(bytes, 4u);
+    EXPECT_EQ(filters, 2) << "shuffle and deflate";
+    ASSERT_EQ(xa.size(), xb.size());
+    for (std::size_t k = 0; k < xa.size(); ++k)
+        ASSERT_EQ(xb[k], static_cast<double>(static_cast<float>(xa[k]))) << k;
+    const auto ida = readAsDouble(a, "id", nullptr, nullptr);
+    EXPECT_EQ(readAsDouble(b, "id", &bytes, nullptr), ida);
+    EXPECT_EQ(bytes, 8u) << "ids stay 64-bit integers";
+
+    // the index states what each file holds, also after a restart that goes back to the defaults
+    EXPECT_TRUE(checkXdmf(compact / "particles", true).empty())
+        << joinErrors(checkXdmf(compact / "particles", true));
+    writeText(compact / "dem.yaml",
+              tinyCase("  endTime: 0.02\n", "  particles: {interval: 0.005}\n"));
+    ASSERT_EQ(runDem(compact, "-restart"), 0) << readText(compact / "log.txt");
+    const auto errs = checkXdmf(compact / "particles", true);
+    EXPECT_TRUE(errs.empty()) << joinErrors(errs);
+    const std::string xdmf = readText(compact / "particles" / "particles.xdmf");
+    for (const std::string& n : snapshotsOf(compact)) {
+        const bool old = std::find(before.begin(), before.end(), n) != before.end();
+        EXPECT_NE(xdmf.find(n + ":/position"), std::string::npos) << n;
+        EXPECT_EQ(xdmf.find(n + ":/force") != std::string::npos, !old) << n;
+    }
+    EXPECT_GE(snapshotsOf(compact).size(), before.size() + 2) << "0.015 and 0.02 s";
+}

@@ -98,6 +98,35 @@ TEST(ParaView, OpensAndRendersSettlingBoxSnapshots) {
     EXPECT_GT(img.size(), 30000u) << "the picture looks empty";
 }
 
+TEST(ParaView, OpensCompactSnapshots) {
+    DEM_REQUIRE(haveParaView(), kNeedsParaView);
+
+    // single precision, compressed, three fields of the eleven (position and radius come
+    // always): both XDMF readers must still see every step, the points and the arrays
+    const fs::path dir = demtest::freshDir("paraview_compact");
+    std::string yaml = readText(fs::path(DEM_SOURCE_DIR) / "tutorials/dry/settlingBox/dem.yaml");
+    ASSERT_TRUE(replaceValue(yaml, "endTime:", "0.02"));
+    const std::string from = "particles: {interval: 0.02}";
+    const auto at = yaml.find(from);
+    ASSERT_NE(at, std::string::npos) << "tutorial has no '" << from << "'";
+    yaml.replace(at, from.size(),
+                 "particles: {interval: 0.01, precision: single, compression: 6, "
+                 "fields: [velocity, id]}");
+    std::ofstream(dir / "dem.yaml") << yaml;
+    const std::string log = q((dir / "log.txt").string());
+    ASSERT_EQ(sh(q(DEM_RUN_EXE) + " " + q(dir.string()) + " -quiet > " + log + " 2>&1"), 0)
+        << readText(dir / "log.txt");
+
+    std::string out;
+    const int rc =
+        pvbatch("checkSnapshots.py", q(dir.string()) + " " + q((dir / "compact.png").string()),
+                dir / "pvbatch.txt", "checkSnapshots", out);
+    EXPECT_EQ(rc, 0) << out;
+    EXPECT_NE(out.find("checkSnapshots: OK"), std::string::npos) << out;
+    EXPECT_NE(out.find("XDMF Reader: 3 time steps"), std::string::npos) << out;
+    EXPECT_NE(out.find("Xdmf3ReaderS: 3 time steps"), std::string::npos) << out;
+}
+
 TEST(ParaView, OpensAndRendersMillLinerStresses) {
     DEM_REQUIRE(haveParaView(), kNeedsParaView);
     // the ball-mill tutorial, shortened to 0.3 s with a wallStresses record every 0.1 s

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <exception>
 #include <fstream>
+#include <iostream>
 #include <string>
 #include <typeinfo>
 
@@ -40,6 +41,11 @@ fs::path writeInput(const fs::path& dir, const char* name, const std::uint8_t* d
 }
 
 void expectCleanRefusal(const char* target, const std::function<void()>& body) {
+    // the readers' warnings (std::cerr) would fill the fuzzer's log a million times over
+    struct Silence {
+        std::streambuf* saved = std::cerr.rdbuf(nullptr);
+        ~Silence() { std::cerr.rdbuf(saved); }
+    } silence;
     try {
         body();
     } catch (const dem::CaseError&) {

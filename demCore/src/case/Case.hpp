@@ -4,6 +4,7 @@
 #pragma once
 
 #include "functions/FunctionObject.hpp"
+#include "output/SnapshotWriter.hpp"
 #include "sim/Simulation.hpp"
 
 #include <filesystem>
@@ -16,6 +17,7 @@ namespace dem {
 struct RunControl {
     double endTime = 0.0;
     double particlesInterval = 0.0; ///< snapshot interval, s (0: first and last only)
+    SnapshotOptions snapshots;      ///< fields, precision and compression of the snapshots
     double restartInterval = 0.0;   ///< restart interval, s (0: at the end only)
     double logInterval = 0.0;       ///< simulated seconds between log lines
     double stepsPerCollision = 20;

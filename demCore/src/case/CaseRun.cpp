@@ -42,7 +42,7 @@ int stopSignal() {
 }
 
 CaseRun::CaseRun(Case& c, const RunOptions& opt)
-    : c(c), sim(c.sim), rc(c.control), opt(opt), log(std::cout), snaps(c.dir / "particles") {}
+    : c(c), sim(c.sim), rc(c.control), opt(opt), log(std::cout), snaps(c.dir / "particles", c.control.snapshots) {}
 
 void CaseRun::start() {
     if (opt.threads > 0) omp_set_num_threads(opt.threads);

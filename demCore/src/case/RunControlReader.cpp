@@ -2,10 +2,11 @@
 // given), the output intervals, and the function objects (functions/FunctionObjectTable.hpp).
 #include "case/CaseReaders.hpp"
 
+#include "functions/FunctionObjectTable.hpp"
 #include "io/Dict.hpp"
 #include "io/DictKeys.hpp"
-#include "functions/FunctionObjectTable.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace dem {
@@ -24,9 +25,10 @@ void readTimeAndOutput(const Dict& root, Case& c) {
         sim.dt = t.getPositive("timeStep");
         rc.userTimeStep = true;
         if (std::isfinite(rc.collisionTime) && sim.dt > rc.collisionTime / 5.0)
-            t.fail("timeStep", "at most t_c/5 = " + shortNumber(rc.collisionTime / 5.0) +
-                                   " s (binary collision time t_c = " + shortNumber(rc.collisionTime) +
-                                   " s); a larger step is unstable or inaccurate");
+            t.fail("timeStep",
+                   "at most t_c/5 = " + shortNumber(rc.collisionTime / 5.0) +
+                       " s (binary collision time t_c = " + shortNumber(rc.collisionTime) +
+                       " s); a larger step is unstable or inaccurate");
     } else {
         if (!std::isfinite(rc.collisionTime))
             t.fail("timeStep", "a time step (there are no contacts to derive one from)");
@@ -38,6 +40,24 @@ void readTimeAndOutput(const Dict& root, Case& c) {
     const Dict outP = out.subOrEmpty("particles"), outR = out.subOrEmpty("restart"),
                outL = out.subOrEmpty("log");
     rc.particlesInterval = outP.getNonNegative("interval", rc.endTime / 20);
+    if (outP.has("fields")) {
+        std::string names;
+        for (const auto& fc : snapshotFields())
+            names += (names.empty() ? "" : ", ") + fc.first;
+        for (const std::string& f : outP.getStringList("fields")) {
+            const auto& all = snapshotFields();
+            if (std::none_of(all.begin(), all.end(), [&](const auto& fc) { return fc.first == f; }))
+                outP.fail("fields", "a list of snapshot fields, each one of: " + names + " (got '" +
+                                        f + "')");
+        }
+        rc.snapshots.fields = outP.getStringList("fields");
+        if (rc.snapshots.fields.empty())
+            outP.fail("fields", "at least one field (position and radius are always written)");
+    }
+    rc.snapshots.single = outP.getChoice("precision", {"double", "single"}, "double") == "single";
+    rc.snapshots.compression = static_cast<int>(outP.getInt("compression", 0));
+    if (rc.snapshots.compression < 0 || rc.snapshots.compression > 9)
+        outP.fail("compression", "a gzip level from 0 (none) to 9");
     rc.restartInterval = outR.getNonNegative("interval", 0.0);
     rc.logInterval = outL.getNonNegative("interval", rc.endTime / 20);
     outP.rejectUnknown();

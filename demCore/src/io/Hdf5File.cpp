@@ -3,13 +3,15 @@
 #include "core/Error.hpp"
 #include "io/AtomicFile.hpp"
 
+#include <algorithm>
 #include <vector>
 
 namespace dem {
 
 namespace fs = std::filesystem;
 
-Hdf5Output::Hdf5Output(fs::path target) : target_(std::move(target)) {
+Hdf5Output::Hdf5Output(fs::path target, Hdf5Storage storage)
+    : target_(std::move(target)), storage_(storage) {
     // Built in memory (HDF5's core driver, no backing store) and put on disk by our own atomic
     // writer, which checks every write: HDF5 writing to a full disk itself fails at its close,
     // keeps the file open inside the library, and crashes closing it again at exit.
@@ -26,13 +28,26 @@ Hdf5Output::~Hdf5Output() {
 
 void Hdf5Output::dataset(const char* name, hid_t type, const void* data, std::size_t n, int comps) {
     hsize_t dims[2] = {static_cast<hsize_t>(n), static_cast<hsize_t>(comps)};
-    const hid_t space = H5Screate_simple(comps == 1 ? 1 : 2, dims, nullptr);
-    const hid_t ds = H5Dcreate2(file_, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const int rank = comps == 1 ? 1 : 2;
+    const hid_t space = H5Screate_simple(rank, dims, nullptr);
+    // doubles stored as floats on request (HDF5 converts on write)
+    const hid_t fileType = type == H5T_NATIVE_DOUBLE && storage_.single ? H5T_NATIVE_FLOAT : type;
+    const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    if (storage_.compression > 0 && n > 0) {
+        // chunks of up to 64 Ki rows: large enough to compress well, small enough for a reader
+        // that wants a slice
+        hsize_t chunk[2] = {std::min<hsize_t>(dims[0], 65536), dims[1]};
+        H5Pset_chunk(dcpl, rank, chunk);
+        H5Pset_shuffle(dcpl);
+        H5Pset_deflate(dcpl, static_cast<unsigned>(storage_.compression));
+    }
+    const hid_t ds = H5Dcreate2(file_, name, fileType, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
     herr_t st = -1;
     if (ds >= 0) {
         st = n > 0 ? H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) : 0;
         H5Dclose(ds);
     }
+    H5Pclose(dcpl);
     H5Sclose(space);
     if (st < 0)
         throw RunError(std::string("HDF5: cannot write dataset ") + name + " of " +

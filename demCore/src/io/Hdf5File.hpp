@@ -15,9 +15,15 @@
 
 namespace dem {
 
+/// How the floating-point datasets are stored.
+struct Hdf5Storage {
+    bool single = false; ///< as 32-bit floats (converted from the doubles given)
+    int compression = 0; ///< gzip level 0-9 (0: none; else chunked, byte-shuffled, deflated)
+};
+
 class Hdf5Output {
   public:
-    explicit Hdf5Output(std::filesystem::path target);
+    explicit Hdf5Output(std::filesystem::path target, Hdf5Storage storage = {});
     ~Hdf5Output(); ///< without commit(): nothing is written
     Hdf5Output(const Hdf5Output&) = delete;
     Hdf5Output& operator=(const Hdf5Output&) = delete;
@@ -37,6 +43,7 @@ class Hdf5Output {
   private:
     void dataset(const char* name, hid_t type, const void* data, std::size_t n, int comps);
     std::filesystem::path target_;
+    Hdf5Storage storage_;
     hid_t file_ = -1;
 };
 

@@ -25,6 +25,11 @@ const std::vector<std::pair<std::string, int>>& snapshotFields() {
     return f;
 }
 
+bool SnapshotOptions::wants(const std::string& field) const {
+    return fields.empty() || field == "position" || field == "radius" ||
+           std::find(fields.begin(), fields.end(), field) != fields.end();
+}
+
 namespace {
 
 std::string snapshotName(std::uint64_t step) {
@@ -56,9 +61,21 @@ bool readSnapshotInfo(const fs::path& file, SnapshotInfo& info) {
         } else {
             ok = false;
         }
+        std::vector<std::string> fields;
+        bool single = false;
+        for (const auto& fc : snapshotFields())
+            if (H5Lexists(f, fc.first.c_str(), H5P_DEFAULT) > 0) fields.push_back(fc.first);
+        if (const hid_t pos = H5Dopen2(f, "position", H5P_DEFAULT); pos >= 0) {
+            const hid_t type = H5Dget_type(pos);
+            single = H5Tget_size(type) == 4;
+            H5Tclose(type);
+            H5Dclose(pos);
+        } else {
+            ok = false;
+        }
         H5Fclose(f);
         if (!ok) return false;
-        info = {file.filename().string(), t, static_cast<std::size_t>(n)};
+        info = {file.filename().string(), t, static_cast<std::size_t>(n), fields, single};
         return true;
     }
     H5E_END_TRY;
@@ -97,8 +114,10 @@ void SnapshotWriter::write(const ParticleStore& p, double time, std::uint64_t st
     const std::size_t n = p.nOwned();
 
     std::vector<double> buf3(3 * n), buf4(4 * n);
-    Hdf5Output f(target);
+    Hdf5Output f(target, {options_.single, options_.compression});
+    const SnapshotOptions& o = options_;
     auto vec3 = [&](const char* field, const std::vector<Vec3>& v) {
+        if (!o.wants(field)) return;
         for (std::size_t i = 0; i < n; ++i)
             for (int k = 0; k < 3; ++k)
                 buf3[3 * i + k] = v[i][k];
@@ -108,40 +127,48 @@ void SnapshotWriter::write(const ParticleStore& p, double time, std::uint64_t st
     vec3("velocity", p.v);
     vec3("angularVelocity", p.omega);
     vec3("force", p.force);
-    for (std::size_t i = 0; i < n; ++i) {
-        buf4[4 * i + 0] = p.q[i].w();
-        buf4[4 * i + 1] = p.q[i].x();
-        buf4[4 * i + 2] = p.q[i].y();
-        buf4[4 * i + 3] = p.q[i].z();
+    if (o.wants("orientation")) {
+        for (std::size_t i = 0; i < n; ++i) {
+            buf4[4 * i + 0] = p.q[i].w();
+            buf4[4 * i + 1] = p.q[i].x();
+            buf4[4 * i + 2] = p.q[i].y();
+            buf4[4 * i + 3] = p.q[i].z();
+        }
+        f.write("orientation", buf4.data(), n, 4);
     }
-    f.write("orientation", buf4.data(), n, 4);
     f.write("radius", p.radius.data(), n, 1);
     // Shape: half axes and exponents (a sphere is r, r, r with 2, 2), and R diag(a, b, c) R^T,
     // which ParaView's Tensor Glyph filter turns into an oriented, scaled glyph (docs/models/
     // superquadric.md)
     if (n > (std::size_t{1} << 40)) throw RunError("snapshot: particle count out of range");
-    std::vector<double> axes(3 * n), expo(2 * n), tensor(9 * n);
-    for (std::size_t i = 0; i < n; ++i) {
+    const bool axesOut = o.wants("halfAxes"), expoOut = o.wants("exponents"),
+               tensorOut = o.wants("shapeTensor");
+    std::vector<double> axes(axesOut ? 3 * n : 0), expo(expoOut ? 2 * n : 0),
+        tensor(tensorOut ? 9 * n : 0);
+    for (std::size_t i = 0; i < n && (axesOut || expoOut || tensorOut); ++i) {
         Vec3 h = Vec3::Constant(p.radius[i]);
         double n1 = 2.0, n2 = 2.0;
         if (!p.isSphere(i)) {
             const Superquadric& g = p.shapes[static_cast<std::size_t>(p.shape[i])].geometry;
             h = g.halfAxes, n1 = g.n1, n2 = g.n2;
         }
-        const Eigen::Matrix3d R = p.q[i].toRotationMatrix();
-        const Eigen::Matrix3d T = R * h.asDiagonal() * R.transpose();
-        for (int k = 0; k < 3; ++k)
-            axes[3 * i + k] = h[k];
-        expo[2 * i] = n1, expo[2 * i + 1] = n2;
-        for (int r = 0; r < 3; ++r)
-            for (int c = 0; c < 3; ++c)
-                tensor[9 * i + 3 * r + c] = T(r, c);
+        if (axesOut)
+            for (int k = 0; k < 3; ++k)
+                axes[3 * i + k] = h[k];
+        if (expoOut) expo[2 * i] = n1, expo[2 * i + 1] = n2;
+        if (tensorOut) {
+            const Eigen::Matrix3d R = p.q[i].toRotationMatrix();
+            const Eigen::Matrix3d T = R * h.asDiagonal() * R.transpose();
+            for (int r = 0; r < 3; ++r)
+                for (int c = 0; c < 3; ++c)
+                    tensor[9 * i + 3 * r + c] = T(r, c);
+        }
     }
-    f.write("halfAxes", axes.data(), n, 3);
-    f.write("exponents", expo.data(), n, 2);
-    f.write("shapeTensor", tensor.data(), n, 9);
-    f.write("id", p.id.data(), n, 1);
-    f.write("type", p.type.data(), n, 1);
+    if (axesOut) f.write("halfAxes", axes.data(), n, 3);
+    if (expoOut) f.write("exponents", expo.data(), n, 2);
+    if (tensorOut) f.write("shapeTensor", tensor.data(), n, 9);
+    if (o.wants("id")) f.write("id", p.id.data(), n, 1);
+    if (o.wants("type")) f.write("type", p.type.data(), n, 1);
     // vertex connectivity 0..n-1 for the XDMF Polyvertex topology (see writeIndex)
     std::vector<std::int64_t> conn(n);
     std::iota(conn.begin(), conn.end(), std::int64_t{0});
@@ -153,7 +180,10 @@ void SnapshotWriter::write(const ParticleStore& p, double time, std::uint64_t st
     snaps_.erase(std::remove_if(snaps_.begin(), snaps_.end(),
                                 [&](const SnapshotInfo& s) { return s.file == name; }),
                  snaps_.end());
-    snaps_.push_back({name, time, n});
+    std::vector<std::string> written;
+    for (const auto& fc : snapshotFields())
+        if (options_.wants(fc.first)) written.push_back(fc.first);
+    snaps_.push_back({name, time, n, written, options_.single});
     writeIndex();
 }
 
@@ -168,13 +198,18 @@ void SnapshotWriter::writeIndex() const {
                         "\" NodesPerElement=\"1\">\n     " +
                         xdmfItem(s.file, {"connectivity", N, 1, "Int", 8}) +
                         "\n    </Topology>\n    <Geometry GeometryType=\"XYZ\">\n     " +
-                        xdmfItem(s.file, {"position", N, 3}) + "\n    </Geometry>\n";
+                        xdmfItem(s.file, {"position", N, 3, "Float", s.single ? 4 : 8}) +
+                        "\n    </Geometry>\n";
+        const int floatBytes = s.single ? 4 : 8;
         for (const auto& [field, comps] : snapshotFields()) {
-            if (field == "position") continue;
+            if (field == "position" ||
+                std::find(s.fields.begin(), s.fields.end(), field) == s.fields.end())
+                continue;
             const bool integer = field == "id" || field == "type";
-            t += xdmfAttribute(
-                s.file, field,
-                {field, N, comps, integer ? "Int" : "Float", field == "type" ? 4 : 8}, "Node");
+            t += xdmfAttribute(s.file, field,
+                               {field, N, comps, integer ? "Int" : "Float",
+                                integer ? (field == "type" ? 4 : 8) : floatBytes},
+                               "Node");
         }
         grids.push_back({s.file, s.time, t});
     }

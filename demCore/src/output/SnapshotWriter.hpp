@@ -12,15 +12,29 @@
 
 namespace dem {
 
+/// How snapshots are stored (case file: output.particles.fields / precision / compression).
+struct SnapshotOptions {
+    /// the fields written (names of snapshotFields()); empty: all. position and radius are
+    /// always written (the grid's points; the snapshot's particle count is read from radius).
+    std::vector<std::string> fields;
+    bool single = false; ///< floating-point fields in single precision (ids and types as they are)
+    int compression = 0; ///< gzip level 0-9 (0: none), with HDF5's byte shuffle before it
+    bool wants(const std::string& field) const;
+};
+
 struct SnapshotInfo {
     std::string file; ///< name relative to particles/
     double time;
     std::size_t count;
+    /// how this file stores them (a restarted run may have changed the options)
+    std::vector<std::string> fields;
+    bool single = false;
 };
 
 class SnapshotWriter {
   public:
-    explicit SnapshotWriter(std::filesystem::path dir) : dir_(std::move(dir)) {}
+    explicit SnapshotWriter(std::filesystem::path dir, SnapshotOptions options = {})
+        : dir_(std::move(dir)), options_(std::move(options)) {}
 
     /// Fresh run: removes snapshots of an earlier run. Restart: keeps those up to `time`.
     void start(bool restart, double time);
@@ -34,6 +48,7 @@ class SnapshotWriter {
   private:
     void writeIndex() const;
     std::filesystem::path dir_;
+    SnapshotOptions options_;
     std::vector<SnapshotInfo> snaps_;
 };
 
