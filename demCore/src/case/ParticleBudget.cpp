@@ -1,10 +1,9 @@
 #include "case/ParticleBudget.hpp"
 
+#include "core/Machine.hpp"
 #include "core/Types.hpp"
 #include "io/Dict.hpp"
 #include "io/DictKeys.hpp"
-
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -14,19 +13,43 @@
 namespace dem {
 
 double ParticleBudget::physicalMemory() {
-    const long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGESIZE);
-    return pages > 0 && size > 0 ? static_cast<double>(pages) * static_cast<double>(size) : 0.0;
+    return physicalMemoryBytes();
 }
 
-double ParticleBudget::limit() {
-    const double memory = physicalMemory();
-    double most = memory > 0 ? std::min(kCap, memory / kBytesPerParticle) : kCap;
-    if (const char* env = std::getenv("DEM_MAX_PARTICLES")) {
+namespace {
+
+/// The smaller of `cap`, memory at `bytesEach` an item, and the environment's `variable`.
+double budget(double cap, double bytesEach, const char* variable) {
+    const double memory = ParticleBudget::physicalMemory();
+    double most = memory > 0 ? std::min(cap, memory / bytesEach) : cap;
+    if (const char* env = std::getenv(variable)) {
         char* end = nullptr;
         const double user = std::strtod(env, &end);
         if (end != env && *end == '\0' && user >= 0) most = std::min(most, user);
     }
     return most;
+}
+
+} // namespace
+
+double ParticleBudget::limit() {
+    return budget(kCap, kBytesPerParticle, "DEM_MAX_PARTICLES");
+}
+
+double TriangleBudget::limit() {
+    return budget(kCap, kBytesPerTriangle, "DEM_MAX_TRIANGLES");
+}
+
+void TriangleBudget::check(const Dict& d, const std::string& key, double n,
+                           const std::string& what) {
+    const double most = limit();
+    if (!(n <= most))
+        d.fail(key, "a wall of at most " + shortNumber(most) + " triangles (the cap " +
+                        shortNumber(kCap) + ", and this machine's " +
+                        shortNumber(ParticleBudget::physicalMemory() / 1073741824.0) +
+                        " GiB at about 512 B a triangle" +
+                        (std::getenv("DEM_MAX_TRIANGLES") ? ", DEM_MAX_TRIANGLES" : "") + "); " +
+                        what + " " + shortNumber(n));
 }
 
 double ParticleBudget::meanVolume(const SizeDistribution& sizes) {

@@ -33,4 +33,18 @@ struct ParticleBudget {
     static void check(const Dict& d, const std::string& key, double n, const std::string& what);
 };
 
+/// The same for the triangles a generated wall makes (a screen deck's apertures, a chute's
+/// cells, a mill's or hopper's facets), estimated from its parameters before it is built: a
+/// deck 2 km wide with 6 mm holes would otherwise take the memory. The limit is the smaller of
+/// 2e7 triangles and physical memory at 512 B a triangle (with its search grid and
+/// neighbours); DEM_MAX_TRIANGLES lowers it.
+struct TriangleBudget {
+    static constexpr double kCap = 2e7;
+    static constexpr double kBytesPerTriangle = 512;
+    static double limit();
+    /// Fails d's `key` if a wall of about `n` triangles is more than limit(); `what` says how
+    /// n came about.
+    static void check(const Dict& d, const std::string& key, double n, const std::string& what);
+};
+
 } // namespace dem

@@ -55,9 +55,9 @@ void readTimeAndOutput(const Dict& root, Case& c) {
             outP.fail("fields", "at least one field (position and radius are always written)");
     }
     rc.snapshots.single = outP.getChoice("precision", {"double", "single"}, "double") == "single";
-    rc.snapshots.compression = static_cast<int>(outP.getInt("compression", 0));
-    if (rc.snapshots.compression < 0 || rc.snapshots.compression > 9)
-        outP.fail("compression", "a gzip level from 0 (none) to 9");
+    const long level = outP.getInt("compression", 0);
+    if (level < 0 || level > 9) outP.fail("compression", "a gzip level from 0 (none) to 9");
+    rc.snapshots.compression = static_cast<int>(level);
     rc.restartInterval = outR.getNonNegative("interval", 0.0);
     rc.logInterval = outL.getNonNegative("interval", rc.endTime / 20);
     outP.rejectUnknown();

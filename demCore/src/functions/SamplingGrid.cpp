@@ -1,8 +1,11 @@
 #include "functions/SamplingGrid.hpp"
 
+#include "core/Machine.hpp"
 #include "io/Dict.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace dem {
 
@@ -17,8 +20,13 @@ std::array<int, 3> readDivisions(const Dict& d) {
             d.fail("divisions", "three whole numbers of cells, each 1 or more");
         n[static_cast<std::size_t>(k)] = static_cast<int>(v[static_cast<std::size_t>(k)]);
     }
-    if (static_cast<double>(n[0]) * n[1] * n[2] > 1e8)
-        d.fail("divisions", "at most 1e8 cells in all");
+    // a cell's sums take some tens of bytes: the grid may take at most a quarter of the memory
+    const double memory = physicalMemoryBytes();
+    const double most = memory > 0 ? std::min(1e8, memory / 4 / 64) : 1e8;
+    if (static_cast<double>(n[0]) * n[1] * n[2] > most)
+        d.fail("divisions", "at most " + std::to_string(static_cast<long long>(most)) +
+                                " cells in all (1e8, and a quarter of this machine's memory at " +
+                                "64 B a cell)");
     return n;
 }
 } // namespace

@@ -1,8 +1,11 @@
 // 'hopper': a conical or wedge hopper with an optional bin above it
 // (geometry/HopperGeometry.hpp); its outlet and top are open by design.
+#include "case/ParticleBudget.hpp"
 #include "case/WallTypeTable.hpp"
 #include "geometry/HopperGeometry.hpp"
 #include "io/Dict.hpp"
+
+#include <algorithm>
 
 namespace dem {
 
@@ -21,8 +24,9 @@ void readHopperWall(const WallInput& in) {
     h.halfAngle = w.getInRange("halfAngle", 1.0, 85.0);
     h.height = w.getPositive("height");
     h.binHeight = w.getNonNegative("binHeight", 0.0);
-    h.segments = static_cast<int>(w.getInt("segments", 64));
+    h.segments = static_cast<int>(std::clamp(w.getInt("segments", 64), 0L, 1L << 30));
     if (h.segments < 12) w.fail("segments", "at least 12 facets around the hopper");
+    TriangleBudget::check(w, "segments", 8.0 * h.segments, "its facets would make about");
     const Motion m = in.motion(h.outlet, Vec3::UnitZ());
     in.addMesh(hopperTriangles(h), m, true);
 }

@@ -1,8 +1,11 @@
 // 'mill': a mill shell with end walls and lifters (geometry/MillGeometry.hpp) about 'centre'
 // and 'axis'; a drum, so it has a critical speed.
+#include "case/ParticleBudget.hpp"
 #include "case/WallTypeTable.hpp"
 #include "geometry/MillGeometry.hpp"
 #include "io/DictKeys.hpp"
+
+#include <algorithm>
 
 namespace dem {
 
@@ -15,12 +18,14 @@ MillSpec readMill(const Dict& w) {
     m.centre = w.getVec3("centre", Vec3::Zero());
     m.axis = getDirection(w, "axis", Vec3::UnitX()).normalized();
     m.endWalls = w.getBool("endWalls", true);
-    m.segments = static_cast<int>(w.getInt("segments", 96));
+    m.segments = static_cast<int>(std::clamp(w.getInt("segments", 96), 0L, 1L << 30));
     if (m.segments < 12) w.fail("segments", "at least 12 facets around the shell");
+    TriangleBudget::check(w, "segments", 8.0 * m.segments, "its facets would make about");
     if (w.has("lifters")) {
         const Dict l = w.sub("lifters");
-        m.lifters.count = static_cast<int>(l.getInt("count"));
+        m.lifters.count = static_cast<int>(std::clamp(l.getInt("count"), -1L, 1L << 30));
         if (m.lifters.count < 0) l.fail("count", "a number of lifters >= 0");
+        TriangleBudget::check(l, "count", 16.0 * m.lifters.count, "its lifters would make about");
         m.lifters.height = l.getPositive("height");
         if (!(m.lifters.height < 0.5 * m.diameter))
             l.fail("height", "a height below the mill's radius");
