@@ -19,10 +19,12 @@ namespace demfuzz {
 
 namespace {
 
-/// A fuzzed case may ask for as many particles as the budget allows; a few hundred keep an
-/// execution in milliseconds (set before the first case is read).
+/// A fuzzed case may ask for as many particles and wall triangles as the budgets allow; a
+/// hundred particles and 20,000 triangles keep an execution in milliseconds (set before the
+/// first case is read; a larger ask meets the budgets' own checks).
 void limitParticles() {
-    setenv("DEM_MAX_PARTICLES", "500", 0);
+    setenv("DEM_MAX_PARTICLES", "100", 0);
+    setenv("DEM_MAX_TRIANGLES", "20000", 0);
 }
 
 /// A scratch folder holding a copy of tests/fuzz/<from>.

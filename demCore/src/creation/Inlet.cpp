@@ -1,5 +1,6 @@
 #include "creation/Inlet.hpp"
 
+#include "core/Error.hpp"
 #include "sim/Simulation.hpp"
 
 #include <algorithm>
@@ -54,7 +55,12 @@ bool Inlet::apply(Simulation& sim) {
         bool placed = false;
         Vec3 x;
         for (int a = 0; a < spec_.attempts && !placed; ++a) {
-            x = spec_.region.randomPoint(bound, rng);
+            const std::optional<Vec3> at = spec_.region.randomPoint(bound, rng);
+            if (!at)
+                throw CaseError("inlet '" + name() + "': its region holds no particle of size " +
+                                std::to_string(2 * bound) + " m whole (10,000 random points " +
+                                "tried): it is smaller or thinner than the particles");
+            x = *at;
             placed = std::none_of(near.begin(), near.end(), [&](const Near& n) {
                 return (n.x - x).squaredNorm() < (n.r + bound) * (n.r + bound);
             });

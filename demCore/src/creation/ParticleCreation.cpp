@@ -2,6 +2,7 @@
 
 #include "core/Error.hpp"
 #include "io/Dict.hpp"
+#include "io/DictKeys.hpp"
 #include "io/NumberRows.hpp"
 
 #include <algorithm>
@@ -233,9 +234,13 @@ std::size_t fillRegion(ParticleStore& p, const FillRequest& req, std::mt19937_64
     for (const Grain& g : grains) {
         bool placed = false;
         for (int attempt = 0; attempt < 2000 && !placed; ++attempt) {
-            const Vec3 c = req.region.randomPoint(g.r, rng);
-            if (req.region.fits(c, g.r) && grid.free(c, g.r, rMax)) {
-                add(g, c);
+            const std::optional<Vec3> c = req.region.randomPoint(g.r, rng);
+            if (!c)
+                throw CaseError(where + ": the region holds no particle of diameter " +
+                                shortNumber(2 * g.r) + " m whole (10,000 random points tried): " +
+                                "it is smaller or thinner than the particles");
+            if (grid.free(*c, g.r, rMax)) {
+                add(g, *c);
                 placed = true;
             }
         }

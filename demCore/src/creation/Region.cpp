@@ -24,7 +24,7 @@ Region Region::read(const Dict& d) {
     return r;
 }
 
-Vec3 Region::randomPoint(double r, std::mt19937_64& rng) const {
+std::optional<Vec3> Region::randomPoint(double r, std::mt19937_64& rng) const {
     std::uniform_real_distribution<double> u(0.0, 1.0);
     for (int k = 0; k < 10000; ++k) {
         Vec3 x;
@@ -32,7 +32,7 @@ Vec3 Region::randomPoint(double r, std::mt19937_64& rng) const {
             x[a] = lo_[a] + r + (hi_[a] - lo_[a] - 2 * r) * u(rng);
         if (fits(x, r)) return x;
     }
-    return 0.5 * (lo_ + hi_);
+    return std::nullopt;
 }
 
 } // namespace dem

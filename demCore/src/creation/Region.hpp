@@ -6,6 +6,7 @@
 #include "core/Types.hpp"
 
 #include <memory>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -32,8 +33,8 @@ class Region {
     /// the axis-aligned box [lo, hi] (regions/BoxRegion.cpp)
     static Region box(const Vec3& lo, const Vec3& hi);
     /// a point where a sphere of radius r fits entirely inside (drawn in the bounding box until
-    /// one fits)
-    Vec3 randomPoint(double r, std::mt19937_64& rng) const;
+    /// one fits); none after 10,000 draws: the region is too small or too thin for it
+    std::optional<Vec3> randomPoint(double r, std::mt19937_64& rng) const;
     double volume() const { return shape_->volume(); }
     bool fits(const Vec3& x, double r) const { return shape_->fits(x, r); }
     Vec3 lo() const { return lo_; }

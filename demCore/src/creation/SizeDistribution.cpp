@@ -16,9 +16,12 @@ SizeDistribution readTableSize(const Dict& d);
 
 const std::vector<SizeDistributionType>& sizeDistributionTable() {
     static const std::vector<SizeDistributionType> table = {
-        {"fixed", &readFixedSize},         {"uniform", &readUniformSize},
-        {"normal", &readNormalSize},       {"logNormal", &readLogNormalSize},
-        {"rosinRammler", &readRosinRammlerSize}, {"table", &readTableSize},
+        {"fixed", &readFixedSize},
+        {"uniform", &readUniformSize},
+        {"normal", &readNormalSize},
+        {"logNormal", &readLogNormalSize},
+        {"rosinRammler", &readRosinRammlerSize},
+        {"table", &readTableSize},
     };
     return table;
 }
