@@ -5,7 +5,10 @@
 // is the one the fluid loses, to round-off, at every exchange; its volume is mapped whole.
 #include "CoupledSupport.hpp"
 
+#include "output/Restart.hpp"
+
 #include <cmath>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -92,6 +95,67 @@ TEST(CoupledSettling, StoppedRunRestartsFromTheLatestTime) {
     ASSERT_NEAR(b[0], a[0], 1e-9);
     EXPECT_NEAR(b[3], a[3], 1e-7) << "height";
     EXPECT_NEAR(b[6], a[6], 1e-6 * std::abs(a[6])) << "settling speed";
+}
+
+TEST(CoupledSettling, AnUnfinishedWriteIsNamedAndTheTimeBeforeItContinues) {
+    // demFoam writes a time's fluid fields, then the DEM's restart: a kill in between leaves a
+    // fluid time with no DEM restart, and a fluid time removed by hand leaves the DEM's newest
+    // restart later than the fluid's. Written to 0.2 s (fluid 0.1 and 0.2, DEM restarts at 0.1
+    // and 0.2): without the fluid's 0.2, the run continues from 0.1 s (the DEM picks its 0.1
+    // restart; before, the mismatch was fatal) and ends at 0.3 s where a straight run does;
+    // with the DEM's 0.3 restart then gone (killed after the fluid's fields), a restart names
+    // the time to remove.
+    DEM_REQUIRE_DEMFOAM();
+    const fs::path straight = demtest::copyCase("coupled/settlingSphere", "unfinished_straight");
+    ASSERT_TRUE(demtest::editFile(straight / "system/controlDict", "endTime         0.6;",
+                                  "endTime         0.3;"));
+    ASSERT_TRUE(demtest::meshAndRun(straight));
+    const fs::path cut = demtest::copyCase("coupled/settlingSphere", "unfinished_cut");
+    ASSERT_TRUE(demtest::editFile(cut / "system/controlDict", "endTime         0.6;",
+                                  "endTime         0.2;"));
+    ASSERT_TRUE(demtest::meshAndRun(cut));
+    auto restartsAt = [&](double t) {
+        std::vector<fs::path> out;
+        for (const auto& e : fs::directory_iterator(cut / "restart"))
+            // the DEM's time is within half a DEM step (1e-5 s) of the fluid's
+            if (std::abs(dem::restartFileTime(e.path()) - t) < 2e-5) out.push_back(e.path());
+        return out;
+    };
+    ASSERT_EQ(restartsAt(0.2).size(), 1u);
+    ASSERT_EQ(restartsAt(0.1).size(), 1u);
+    const fs::path at01 = restartsAt(0.1).front(); // gone after the next run (two are kept)
+
+    fs::remove_all(cut / "0.2");
+    ASSERT_TRUE(demtest::editFile(cut / "system/controlDict", "endTime         0.2;",
+                                  "endTime         0.3;"));
+    ASSERT_EQ(demtest::runIn(cut, demtest::shellQuote(DEM_FOAM_EXE), "log.demFoam2"), 0)
+        << demtest::readText(cut / "log.demFoam2");
+    const std::string log2 = demtest::readText(cut / "log.demFoam2");
+    EXPECT_NE(log2.find("Restarted from " + at01.string()), std::string::npos) << log2;
+    fs::path continued;
+    for (const auto& e : fs::directory_iterator(cut / "postProcessing/sphere"))
+        if (e.path().filename() != "0") continued = e.path();
+    ASSERT_FALSE(continued.empty());
+    const auto a = demtest::readRows(straight / "postProcessing/sphere/0/particle_0.dat").back();
+    const auto b = demtest::readRows(continued / "particle_0.dat").back();
+    ASSERT_NEAR(b[0], a[0], 1e-9);
+    // measured: height 7.6e-7 m and speed 3.3e-6 of it apart (a restart from the run's end
+    // time, StoppedRunRestartsFromTheLatestTime, agrees to 1e-7 m; the cause of the larger
+    // gap from a mid-run write is not known yet)
+    EXPECT_NEAR(b[3], a[3], 3e-6) << "height";
+    EXPECT_NEAR(b[6], a[6], 1e-5 * std::abs(a[6])) << "settling speed";
+
+    // killed after the fluid wrote 0.3 s, before the DEM's restart
+    for (const fs::path& f : restartsAt(0.3))
+        fs::remove(f);
+    ASSERT_TRUE(demtest::editFile(cut / "system/controlDict", "endTime         0.3;",
+                                  "endTime         0.4;"));
+    EXPECT_NE(demtest::runIn(cut, demtest::shellQuote(DEM_FOAM_EXE), "log.demFoam3"), 0);
+    const std::string log3 = demtest::readText(cut / "log.demFoam3");
+    EXPECT_NE(log3.find("the fluid starts at 0.3 s, but no DEM restart at 0.3 s"),
+              std::string::npos)
+        << log3;
+    EXPECT_NE(log3.find("remove the time directory 0.3"), std::string::npos) << log3;
 }
 
 TEST(CoupledSettling, OnTwoRanksWithTheSphereOnOneItSettlesAsOnOne) {

@@ -44,8 +44,9 @@ void CouplingSchedule::endOfStep(Time& runTime) {
     // a stop signal on any rank stops all of them, at this time
     const label signal = DemSide::stopSignal();
     if (signal && stepsSinceExchange_ == 0) {
-        dem_.saveRestart();
+        // the fluid's fields first: a DEM restart at a time says that time is complete
         runTime.writeNow();
+        dem_.saveRestart();
         dem_.finish();
         Info << "Stopped by signal " << signal << " at time " << runTime.timeName()
              << ": fluid and DEM written; continue with " << solver_ << " (startFrom latestTime)"
@@ -54,8 +55,10 @@ void CouplingSchedule::endOfStep(Time& runTime) {
         // OpenFOAM's exit path reports success whatever main returns: say it ourselves
         std::exit(128 + signal);
     }
-    if (runTime.writeTime()) dem_.saveRestart(); // the DEM restarts from every fluid write
+    // The DEM restarts from every fluid write, written after the fluid's fields: a time with
+    // a DEM restart is complete, one without was stopped while writing (DemSide::start says so)
     runTime.write();
+    if (runTime.writeTime()) dem_.saveRestart();
     runTime.printExecutionTime(Info);
 }
 

@@ -51,6 +51,13 @@ vector DemSide::gravity() const {
 void DemSide::start() {
     dem::RunOptions opt;
     opt.restart = restarted_ = runTime_.value() > 0;
+    // the DEM continues from the fluid's start time, which need not be its newest restart
+    // (its time at a fluid write is within a fluid step's fraction of it: the DEM is advanced
+    // at the exchanges)
+    if (opt.restart) {
+        opt.restartTime = runTime_.value();
+        opt.restartTolerance = 0.5 * runTime_.deltaTValue();
+    }
     if (Pstream::parRun()) {
         opt.threads = 1; // every rank runs the same DEM; identical only on one thread each
         if (!Pstream::master()) {
@@ -67,11 +74,23 @@ void DemSide::start() {
     run_ = std::make_unique<dem::CaseRun>(*demCase_, opt);
     try {
         run_->start();
+    } catch (const dem::RunError& e) {
+        const std::string what = e.what();
+        if (opt.restart && what.rfind("no DEM restart at", 0) == 0)
+            FatalErrorInFunction
+                << "the fluid starts at " << runTime_.timeName() << " s, but " << what.c_str()
+                << ". The DEM writes its restart after the fluid's fields of a time, so "
+                << runTime_.timeName() << " was not finished (the run was stopped while "
+                << "writing it): remove the time directory " << runTime_.timeName()
+                << (Pstream::parRun() ? " (in every processor*)" : "")
+                << " and start again from the time before it (startFrom latestTime)"
+                << exit(FatalError);
+        FatalErrorInFunction << what.c_str() << exit(FatalError);
     } catch (const std::exception& e) {
         FatalErrorInFunction << e.what() << exit(FatalError);
     }
     const dem::Simulation& s = demCase_->sim;
-    if (mag(s.time() - runTime_.value()) > 0.5 * s.dt)
+    if (mag(s.time() - runTime_.value()) > max(0.5 * s.dt, 0.5 * runTime_.deltaTValue()))
         FatalErrorInFunction << "the DEM restarts at time " << s.time() << " s but the fluid at "
                              << runTime_.timeName() << " s: start from a time that has both (the "
                              << "DEM writes a restart with every fluid write)" << exit(FatalError);

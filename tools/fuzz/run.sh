@@ -7,6 +7,7 @@
 #
 #   tools/fuzz/run.sh [RUNS] [TARGET ...]     RUNS default 1000000; targets default all four
 #   JOBS=2 tools/fuzz/run.sh                  run that many targets side by side
+#   KEEP=150                                  files per target kept in tests/fuzz/corpus
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 root=$PWD
@@ -72,12 +73,16 @@ run_one() {
     mkdir -p "$merged"
     OMP_NUM_THREADS=1 "$build/tests/fuzz/fuzz_$t" -merge=1 -close_fd_mask=3 "$merged" \
         "tests/fuzz/corpus/$t" "$work" "$seeds/$t" >"$build/logs/$t.merge.log" 2>&1
+    # kept in git: at most KEEP files (a restart seed is 18 kB; the merged set of 1e6 runs
+    # held 590 of them), a random subset by name (the names are content hashes); the whole
+    # set stays in build-fuzz/corpus for the next run
+    ls "$merged" | sort | tail -n +$((${KEEP:-150} + 1)) | (cd "$merged" && xargs -r rm -f)
     rm -rf "tests/fuzz/corpus/$t"
     mv "$merged" "tests/fuzz/corpus/$t"
 }
 
 export -f run_one
-export build runs seeds
+export build runs seeds KEEP
 printf '%s\n' "${targets[@]}" | xargs -P "$jobs" -I{} bash -c 'run_one {}'
 
 printf '\n%-12s %12s %8s %8s %10s %s\n' target executions "exec/s" coverage "corpus" crashers

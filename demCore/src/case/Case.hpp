@@ -8,6 +8,7 @@
 #include "sim/Simulation.hpp"
 
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -39,6 +40,11 @@ std::unique_ptr<Case> loadCase(const std::filesystem::path& caseDir);
 
 struct RunOptions {
     bool restart = false;
+    /// restart from the file written at this time (NaN: the newest); a coupled run passes the
+    /// fluid's start time
+    double restartTime = std::numeric_limits<double>::quiet_NaN();
+    /// how near restartTime the file's time must be (0: half a DEM step)
+    double restartTolerance = 0.0;
     int threads = 0;       ///< 0: OpenMP default
     bool terminal = false; ///< progress line with ETA instead of periodic plain lines
     bool quiet = false;

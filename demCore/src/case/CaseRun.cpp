@@ -42,14 +42,19 @@ int stopSignal() {
 }
 
 CaseRun::CaseRun(Case& c, const RunOptions& opt)
-    : c(c), sim(c.sim), rc(c.control), opt(opt), log(std::cout), snaps(c.dir / "particles", c.control.snapshots) {}
+    : c(c), sim(c.sim), rc(c.control), opt(opt), log(std::cout),
+      snaps(c.dir / "particles", c.control.snapshots) {}
 
 void CaseRun::start() {
     if (opt.threads > 0) omp_set_num_threads(opt.threads);
     log.precision(6);
 
     if (opt.restart) {
-        const fs::path f = latestRestart(c.dir / "restart");
+        const fs::path f =
+            std::isnan(opt.restartTime)
+                ? latestRestart(c.dir / "restart")
+                : restartAt(c.dir / "restart", opt.restartTime,
+                            opt.restartTolerance > 0 ? opt.restartTolerance : 0.5 * sim.dt);
         readRestart(f, sim, extras);
         if (!opt.quiet)
             log << "Restarted from " << f.string() << " at time " << sim.time() << " (step "

@@ -184,6 +184,25 @@ void TriangleMesh::buildGrid() {
         typical = *mid;
     }
     cell_ = std::max({typical, size.maxCoeff() / 128.0, 1e-12});
+    // Each triangle is tested against every cell of its box: a few large triangles slanted
+    // across all three axes (a mesh of slivers and sheets) would test millions of cells each
+    // (found by the fuzzer: two triangles, 13 s). Coarser cells, then, until the tests number
+    // at most 4096 a triangle (or 200,000 in all); the long thin triangles of a tessellated
+    // shell take some hundreds each.
+    for (;;) {
+        double tests = 0.0;
+        for (std::size_t t = 0; t < tri_.size(); ++t) {
+            const Vec3 &va = vertex_[tri_[t][0]], &vb = vertex_[tri_[t][1]],
+                       &vc = vertex_[tri_[t][2]];
+            const Vec3 box = va.cwiseMax(vb).cwiseMax(vc) - va.cwiseMin(vb).cwiseMin(vc);
+            tests += (std::floor(box.x() / cell_) + 2) * (std::floor(box.y() / cell_) + 2) *
+                     (std::floor(box.z() / cell_) + 2);
+        }
+        if (tests <= std::max(2e5, 4096.0 * static_cast<double>(tri_.size())) ||
+            cell_ >= size.maxCoeff())
+            break;
+        cell_ *= 2.0;
+    }
     for (int a = 0; a < 3; ++a)
         dims_[a] = std::max(1, static_cast<int>(std::ceil(size[a] / cell_)));
     const std::size_t nCells = static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2];

@@ -333,6 +333,43 @@ void checkInteractions(const fs::path& file, const ParticleStore& p, const Simul
 
 } // namespace
 
+double restartFileTime(const fs::path& file) {
+    try {
+        In in(file);
+        char magic[16];
+        in.raw(magic, sizeof magic);
+        if (std::memcmp(magic, kMagic, sizeof magic) != 0) return std::nan("");
+        (void)in.str(); // the models
+        (void)in.pod<std::uint64_t>();
+        return in.pod<double>();
+    } catch (const RunError&) {
+        return std::nan("");
+    }
+}
+
+fs::path restartAt(const fs::path& dir, double time, double tolerance) {
+    std::vector<std::pair<double, fs::path>> found;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+        const std::string f = e.path().filename().string();
+        if (f.rfind("restart_", 0) != 0 || e.path().extension() != ".bin") continue;
+        const double t = restartFileTime(e.path());
+        if (std::isfinite(t)) found.emplace_back(t, e.path());
+    }
+    std::sort(found.begin(), found.end());
+    for (const auto& [t, f] : found)
+        if (std::abs(t - time) <= tolerance) return f;
+    std::ostringstream there;
+    there.precision(6);
+    for (const auto& [t, f] : found)
+        there << (there.tellp() > 0 ? ", " : "") << t << " s";
+    std::ostringstream at;
+    at.precision(6);
+    at << time;
+    throw RunError("no DEM restart at " + at.str() + " s in " + dir.string() + " (there are " +
+                   (found.empty() ? std::string("none") : "restarts at " + there.str()) + ")");
+}
+
 void readRestart(const fs::path& file, Simulation& sim, RestartExtras& extras) {
     In in(file);
     char magic[16];

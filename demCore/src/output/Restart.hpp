@@ -28,6 +28,14 @@ void writeRestart(const std::filesystem::path& dir, const Simulation& sim,
 /// Path of the newest complete restart in `dir`; throws RunError if none.
 std::filesystem::path latestRestart(const std::filesystem::path& dir);
 
+/// The time a restart file was written at, from its header alone; NaN if it is not one.
+double restartFileTime(const std::filesystem::path& file);
+
+/// The restart in `dir` written within `tolerance` of `time` (a coupled run continues from the
+/// fluid's start time, which need not be the newest); throws RunError naming the times there
+/// are.
+std::filesystem::path restartAt(const std::filesystem::path& dir, double time, double tolerance);
+
 /// Loads a restart into a simulation already set up from the same case (materials, laws,
 /// walls); replaces its particles and state.
 void readRestart(const std::filesystem::path& file, Simulation& sim, RestartExtras& extras);

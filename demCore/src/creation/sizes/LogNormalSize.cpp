@@ -2,6 +2,7 @@
 // the diameter itself (not of its logarithm), truncated to [min, max] by rejection.
 #include "creation/SizeDistribution.hpp"
 #include "io/Dict.hpp"
+#include "io/DictKeys.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -34,6 +35,13 @@ SizeDistribution readLogNormalSize(const Dict& d) {
     const double sd = d.getPositive("std");
     const double lo = d.getPositive("min");
     const double hi = d.getPositive("max");
+    // drawn until one falls in [min, max]: next to no probability there would never end
+    const double s2 = std::log(1.0 + sd * sd / (mean * mean)), mu = std::log(mean) - 0.5 * s2;
+    const double inside = 0.5 * (std::erf((std::log(hi) - mu) / std::sqrt(2.0 * s2)) -
+                                 std::erf((std::log(lo) - mu) / std::sqrt(2.0 * s2)));
+    if (lo < hi && !(inside >= 1e-3))
+        d.fail("mean", "a mean and std that put some of the sizes between min and max (" +
+                           shortNumber(100 * inside) + " % of them lie there; sizes in metres)");
     return SizeDistribution(std::make_shared<LogNormalSize>(mean, sd, lo, hi), lo, hi);
 }
 

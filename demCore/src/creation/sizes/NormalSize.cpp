@@ -2,6 +2,7 @@
 // [min, max] by rejection.
 #include "creation/SizeDistribution.hpp"
 #include "io/Dict.hpp"
+#include "io/DictKeys.hpp"
 
 #include <algorithm>
 
@@ -32,6 +33,12 @@ SizeDistribution readNormalSize(const Dict& d) {
     const double sd = d.getPositive("std");
     const double lo = d.getPositive("min");
     const double hi = d.getPositive("max");
+    // drawn until one falls in [min, max]: next to no probability there would never end
+    const double inside = 0.5 * (std::erf((hi - mean) / (std::sqrt(2.0) * sd)) -
+                                 std::erf((lo - mean) / (std::sqrt(2.0) * sd)));
+    if (lo < hi && !(inside >= 1e-3))
+        d.fail("mean", "a mean and std that put some of the sizes between min and max (" +
+                           shortNumber(100 * inside) + " % of them lie there; sizes in metres)");
     return SizeDistribution(std::make_shared<NormalSize>(mean, sd, lo, hi), lo, hi);
 }
 

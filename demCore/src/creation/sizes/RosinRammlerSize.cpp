@@ -3,6 +3,7 @@
 // and turned into a number distribution by rejection with weight (min/d)^3.
 #include "creation/SizeDistribution.hpp"
 #include "io/Dict.hpp"
+#include "io/DictKeys.hpp"
 
 #include <cmath>
 
@@ -33,6 +34,13 @@ SizeDistribution readRosinRammlerSize(const Dict& d) {
     const double spread = d.getPositive("spread");
     const double lo = d.getPositive("min");
     const double hi = d.getPositive("max");
+    // the draws are rejected outside [min, max]: with next to no mass there they would never
+    // end (d63 4010 instead of 0.010 m took the fuzzer's 10 s and a user's run for ever)
+    const double inside =
+        std::exp(-std::pow(lo / d63, spread)) - std::exp(-std::pow(hi / d63, spread));
+    if (lo < hi && !(inside >= 1e-3))
+        d.fail("d63", "a d63 and spread that put some mass between min and max (" +
+                          shortNumber(100 * inside) + " % of it lies there; sizes in metres)");
     return SizeDistribution(std::make_shared<RosinRammlerSize>(d63, spread, lo, hi), lo, hi);
 }
 
