@@ -78,4 +78,19 @@ TEST(OutputVolume, TheBannerSaysWhatTheSnapshotsWillTake) {
         static_cast<double>(std::filesystem::file_size(dir / "particles/particles_0000000000.h5"));
     EXPECT_NEAR(each, first / 1e6, 1e-3 * first / 1e6) << log.substr(at, 120);
     EXPECT_NE(log.find("free on the case's disk"), std::string::npos);
+    // and the two restarts kept: estimated at 320 B a particle before the first is written,
+    // within 30 % of the one the run wrote
+    const auto r = log.find("two restarts of about ", at);
+    ASSERT_NE(r, std::string::npos) << log.substr(at, 160);
+    std::istringstream rest(log.substr(r + 22));
+    double restartMb = 0, totalMb = 0;
+    std::string mb, about;
+    rest >> restartMb >> mb >> about >> totalMb;
+    double written = 0;
+    for (const auto& e : std::filesystem::directory_iterator(dir / "restart"))
+        if (e.path().extension() == ".bin")
+            written = static_cast<double>(std::filesystem::file_size(e.path())) / 1e6;
+    ASSERT_GT(written, 0);
+    EXPECT_NEAR(restartMb, written, 0.3 * written) << log.substr(at, 160);
+    EXPECT_NEAR(totalMb, 3 * each + 2 * restartMb, 1e-3 * totalMb) << log.substr(at, 160);
 }

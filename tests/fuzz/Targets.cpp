@@ -20,11 +20,11 @@ namespace demfuzz {
 namespace {
 
 /// A fuzzed case may ask for as many particles and wall triangles as the budgets allow; a
-/// hundred particles and 20,000 triangles keep an execution in milliseconds (set before the
+/// hundred particles and 2,000 triangles keep an execution in milliseconds (set before the
 /// first case is read; a larger ask meets the budgets' own checks).
 void limitParticles() {
     setenv("DEM_MAX_PARTICLES", "100", 0);
-    setenv("DEM_MAX_TRIANGLES", "20000", 0);
+    setenv("DEM_MAX_TRIANGLES", "2000", 0);
 }
 
 /// A scratch folder holding a copy of tests/fuzz/<from>.

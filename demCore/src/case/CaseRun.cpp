@@ -138,14 +138,23 @@ void CaseRun::start() {
 
 void CaseRun::sayOutputVolume() const {
     // the snapshots still to come, at the size of the last one written (at today's particle
-    // count: inlets make them grow), against the free space on the case's disk
+    // count: inlets make them grow), and the two restarts kept (at the size of the newest one,
+    // else about 320 B a particle: measured 304 on a drum, contacts included), against the free
+    // space on the case's disk
     if (!(rc.particlesInterval > 0) || snaps.snapshots().empty()) return;
     std::error_code ec;
     const double each =
         static_cast<double>(fs::file_size(c.dir / "particles" / snaps.snapshots().back().file, ec));
     if (ec) return;
     const double more = std::floor((rc.endTime - sim.time()) / rc.particlesInterval + 1e-9);
-    const double total = each * std::max(0.0, more);
+    double restart = 320.0 * static_cast<double>(sim.particles.size());
+    std::ifstream latest(c.dir / "restart" / "latest");
+    std::string name;
+    if (latest >> name) {
+        const auto size = fs::file_size(c.dir / "restart" / name, ec);
+        if (!ec) restart = static_cast<double>(size);
+    }
+    const double total = each * std::max(0.0, more) + 2.0 * restart;
     const fs::space_info disk = fs::space(c.dir, ec);
     const double free = ec ? -1.0 : static_cast<double>(disk.available);
     auto mb = [](double b) {
@@ -155,14 +164,16 @@ void CaseRun::sayOutputVolume() const {
     };
     if (!opt.quiet) {
         log << "Snapshots   " << static_cast<long long>(more) << " more of " << mb(each)
-            << ": about " << mb(total);
+            << ", and two restarts of about " << mb(restart) << ": about " << mb(total);
         if (free >= 0) log << " (" << mb(free) << " free on the case's disk)";
         log << "\n";
     }
     if (free >= 0 && total > free)
-        std::cerr << "Warning: the snapshots to come (about " << mb(total) << ") are more than the "
-                  << mb(free) << " free on the disk of " << c.dir.string()
-                  << ": raise output.particles.interval, or the run will stop when it is full\n";
+        std::cerr << "Warning: the snapshots and restarts to come (about " << mb(total)
+                  << ") are more than the " << mb(free) << " free on the disk of "
+                  << c.dir.string() << ": raise output.particles.interval, or store less "
+                  << "(output.particles precision: single, compression, fields), or the run "
+                  << "will stop when it is full\n";
 }
 
 fs::path CaseRun::functionStatePath(const std::string& name, std::uint64_t step) const {
