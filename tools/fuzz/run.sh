@@ -88,9 +88,9 @@ printf '%s\n' "${targets[@]}" | xargs -P "$jobs" -I{} bash -c 'run_one {}'
 printf '\n%-12s %12s %8s %8s %10s %s\n' target executions "exec/s" coverage "corpus" crashers
 for t in "${targets[@]}"; do
     log=$build/logs/$t.log
-    execs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | awk '{print $2}' | tail -1)
-    speed=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | awk '{print $2}' | tail -1)
-    cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | awk '{print $2}')
+    execs=$(grep -ao 'stat::number_of_executed_units: [0-9]*' "$log" | awk '{print $2}' | tail -1)
+    speed=$(grep -ao 'stat::average_exec_per_sec: *[0-9]*' "$log" | awk '{print $2}' | tail -1)
+    cov=$(grep -ao 'cov: [0-9]*' "$log" | tail -1 | awk '{print $2}')
     printf '%-12s %12s %8s %8s %10s %s\n' "$t" "${execs:-?}" "${speed:-?}" "${cov:-?}" \
         "$(ls "tests/fuzz/corpus/$t" | wc -l)" "$(ls "tests/fuzz/crashers/$t" | wc -l)"
 done
