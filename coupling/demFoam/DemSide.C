@@ -74,18 +74,15 @@ void DemSide::start() {
     run_ = std::make_unique<dem::CaseRun>(*demCase_, opt);
     try {
         run_->start();
-    } catch (const dem::RunError& e) {
-        const std::string what = e.what();
-        if (opt.restart && what.rfind("no DEM restart at", 0) == 0)
-            FatalErrorInFunction
-                << "the fluid starts at " << runTime_.timeName() << " s, but " << what.c_str()
-                << ". The DEM writes its restart after the fluid's fields of a time, so "
-                << runTime_.timeName() << " was not finished (the run was stopped while "
-                << "writing it): remove the time directory " << runTime_.timeName()
-                << (Pstream::parRun() ? " (in every processor*)" : "")
-                << " and start again from the time before it (startFrom latestTime)"
-                << exit(FatalError);
-        FatalErrorInFunction << what.c_str() << exit(FatalError);
+    } catch (const dem::RestartNotFound& e) {
+        FatalErrorInFunction
+            << "the fluid starts at " << runTime_.timeName() << " s, but " << e.what()
+            << ". The DEM writes its restart after the fluid's fields of a time, so "
+            << runTime_.timeName() << " was not finished (the run was stopped while "
+            << "writing it): remove the time directory " << runTime_.timeName()
+            << (Pstream::parRun() ? " (in every processor*)" : "")
+            << " and start again from the time before it (startFrom latestTime)"
+            << exit(FatalError);
     } catch (const std::exception& e) {
         FatalErrorInFunction << e.what() << exit(FatalError);
     }

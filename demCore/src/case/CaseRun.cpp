@@ -10,7 +10,6 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <omp.h>
 #include <set>
@@ -148,10 +147,8 @@ void CaseRun::sayOutputVolume() const {
     if (ec) return;
     const double more = std::floor((rc.endTime - sim.time()) / rc.particlesInterval + 1e-9);
     double restart = 320.0 * static_cast<double>(sim.particles.size());
-    std::ifstream latest(c.dir / "restart" / "latest");
-    std::string name;
-    if (latest >> name) {
-        const auto size = fs::file_size(c.dir / "restart" / name, ec);
+    if (const auto newest = newestRestart(c.dir / "restart")) {
+        const auto size = fs::file_size(*newest, ec);
         if (!ec) restart = static_cast<double>(size);
     }
     const double total = each * std::max(0.0, more) + 2.0 * restart;
@@ -170,8 +167,8 @@ void CaseRun::sayOutputVolume() const {
     }
     if (free >= 0 && total > free)
         std::cerr << "Warning: the snapshots and restarts to come (about " << mb(total)
-                  << ") are more than the " << mb(free) << " free on the disk of "
-                  << c.dir.string() << ": raise output.particles.interval, or store less "
+                  << ") are more than the " << mb(free) << " free on the disk of " << c.dir.string()
+                  << ": raise output.particles.interval, or store less "
                   << "(output.particles precision: single, compression, fields), or the run "
                   << "will stop when it is full\n";
 }
@@ -192,10 +189,8 @@ void CaseRun::writeSnapshot() {
 
 std::string CaseRun::whatIsIntact() const {
     std::string s = "\n  The run stops here at t = " + timeName(sim.time()) + " s. Intact: ";
-    std::ifstream latest(c.dir / "restart" / "latest");
-    std::string name;
-    if (latest >> name && fs::exists(c.dir / "restart" / name))
-        s += "the restart restart/" + name;
+    if (const auto newest = newestRestart(c.dir / "restart"))
+        s += "the restart restart/" + newest->filename().string();
     else
         s += "no restart yet";
     if (!snaps.snapshots().empty())

@@ -54,27 +54,10 @@ void readInteractions(const Dict& root, Simulation& sim) {
 
 /// Every pair that can meet (particle-particle, particle-wall) must have a law.
 void checkInteractionsComplete(const Dict& root, const Simulation& sim) {
-    std::set<int> partMats, wallMats;
-    for (int t : sim.particles.type)
-        partMats.insert(t);
+    std::set<int> partMats(sim.particles.type.begin(), sim.particles.type.end());
     for (const auto& e : sim.expectedParticles())
         partMats.insert(e.type);
-    for (const auto& w : sim.walls)
-        wallMats.insert(w->material());
-    std::string missing;
-    auto need = [&](int a, int b) {
-        if (!sim.law(a, b)) {
-            const std::string pr = sim.materials[a].name + "-" + sim.materials[b].name;
-            if (missing.find(pr) == std::string::npos)
-                missing += (missing.empty() ? "" : ", ") + pr;
-        }
-    };
-    for (int a : partMats) {
-        for (int b : partMats)
-            need(std::min(a, b), std::max(a, b));
-        for (int w : wallMats)
-            need(a, w);
-    }
+    const std::string missing = sim.missingLaws(partMats);
     if (!missing.empty())
         throw CaseError(root.where("interactions") + ": 'interactions': no interaction given for " +
                         missing + " (add an entry with 'between: [a, b]')");

@@ -18,11 +18,23 @@ double ParticleBudget::physicalMemory() {
 
 namespace {
 
-/// The smaller of `cap`, memory at `bytesEach` an item, and the environment's `variable`.
-double budget(double cap, double bytesEach, const char* variable) {
-    const double memory = ParticleBudget::physicalMemory();
-    double most = memory > 0 ? std::min(cap, memory / bytesEach) : cap;
-    if (const char* env = std::getenv(variable)) {
+/// One budget: its cap, the memory an item takes, and the variable that lowers it.
+struct Budget {
+    double cap, bytesEach;
+    const char* variable;
+    const char* items;   ///< "particles", "triangles"
+    const char* perItem; ///< the memory an item takes, as the message says it
+};
+constexpr Budget kParticles{ParticleBudget::kCap, ParticleBudget::kBytesPerParticle,
+                            "DEM_MAX_PARTICLES", "particles", "1 KiB a particle"};
+constexpr Budget kTriangles{TriangleBudget::kCap, TriangleBudget::kBytesPerTriangle,
+                            "DEM_MAX_TRIANGLES", "triangles", "512 B a triangle"};
+
+/// The smaller of the cap, memory at bytesEach an item, and the environment's variable.
+double limitOf(const Budget& b) {
+    const double memory = physicalMemoryBytes();
+    double most = memory > 0 ? std::min(b.cap, memory / b.bytesEach) : b.cap;
+    if (const char* env = std::getenv(b.variable)) {
         char* end = nullptr;
         const double user = std::strtod(env, &end);
         if (end != env && *end == '\0' && user >= 0) most = std::min(most, user);
@@ -30,26 +42,32 @@ double budget(double cap, double bytesEach, const char* variable) {
     return most;
 }
 
+/// Fails d's `key` if n items are more than the budget allows, naming the limit and why;
+/// `prefix` comes before it ("at most", "a wall of at most"), `what` before n.
+void checkAgainst(const Budget& b, const Dict& d, const std::string& key, double n,
+                  const std::string& prefix, const std::string& what) {
+    const double most = limitOf(b);
+    if (n <= most) return; // a NaN fails too
+    d.fail(key, prefix + " " + shortNumber(most) + " " + b.items + " (the cap " +
+                    shortNumber(b.cap) + ", and this machine's " +
+                    shortNumber(physicalMemoryBytes() / 1073741824.0) + " GiB at about " +
+                    b.perItem + (std::getenv(b.variable) ? std::string(", ") + b.variable : "") +
+                    ")" + (what.empty() ? std::string() : "; " + what + " " + shortNumber(n)));
+}
+
 } // namespace
 
 double ParticleBudget::limit() {
-    return budget(kCap, kBytesPerParticle, "DEM_MAX_PARTICLES");
+    return limitOf(kParticles);
 }
 
 double TriangleBudget::limit() {
-    return budget(kCap, kBytesPerTriangle, "DEM_MAX_TRIANGLES");
+    return limitOf(kTriangles);
 }
 
 void TriangleBudget::check(const Dict& d, const std::string& key, double n,
                            const std::string& what) {
-    const double most = limit();
-    if (!(n <= most))
-        d.fail(key, "a wall of at most " + shortNumber(most) + " triangles (the cap " +
-                        shortNumber(kCap) + ", and this machine's " +
-                        shortNumber(ParticleBudget::physicalMemory() / 1073741824.0) +
-                        " GiB at about 512 B a triangle" +
-                        (std::getenv("DEM_MAX_TRIANGLES") ? ", DEM_MAX_TRIANGLES" : "") + "); " +
-                        what + " " + shortNumber(n));
+    checkAgainst(kTriangles, d, key, n, "a wall of at most", what);
 }
 
 double ParticleBudget::meanVolume(const SizeDistribution& sizes) {
@@ -63,19 +81,9 @@ double ParticleBudget::meanVolume(const SizeDistribution& sizes) {
     return kPi / 6.0 * sum / kDraws;
 }
 
-bool ParticleBudget::limitFromEnvironment() {
-    return std::getenv("DEM_MAX_PARTICLES") != nullptr;
-}
-
 void ParticleBudget::check(const Dict& d, const std::string& key, double n,
                            const std::string& what) {
-    const double most = limit();
-    if (!(n <= most)) // a NaN fails too
-        d.fail(key, "at most " + shortNumber(most) + " particles (the cap " + shortNumber(kCap) +
-                        ", and this machine's " + shortNumber(physicalMemory() / 1073741824.0) +
-                        " GiB at about 1 KiB a particle" +
-                        (limitFromEnvironment() ? ", DEM_MAX_PARTICLES" : "") + ")" +
-                        (what.empty() ? std::string() : "; " + what + " " + shortNumber(n)));
+    checkAgainst(kParticles, d, key, n, "at most", what);
 }
 
 } // namespace dem

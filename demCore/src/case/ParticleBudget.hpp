@@ -22,8 +22,6 @@ struct ParticleBudget {
     static constexpr double kBytesPerParticle = 1024;
     /// The most particles a case may make on this machine.
     static double limit();
-    /// Whether DEM_MAX_PARTICLES is set (the message says so).
-    static bool limitFromEnvironment();
     /// The machine's physical memory, bytes (0 if it cannot be read).
     static double physicalMemory();
     /// The mean particle volume of a size distribution (m^3), from a fixed sample of draws.

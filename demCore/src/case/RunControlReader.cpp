@@ -44,13 +44,13 @@ void readTimeAndOutput(const Dict& root, Case& c) {
         std::string names;
         for (const auto& fc : snapshotFields())
             names += (names.empty() ? "" : ", ") + fc.first;
-        for (const std::string& f : outP.getStringList("fields")) {
+        rc.snapshots.fields = outP.getStringList("fields");
+        for (const std::string& f : rc.snapshots.fields) {
             const auto& all = snapshotFields();
             if (std::none_of(all.begin(), all.end(), [&](const auto& fc) { return fc.first == f; }))
                 outP.fail("fields", "a list of snapshot fields, each one of: " + names + " (got '" +
                                         f + "')");
         }
-        rc.snapshots.fields = outP.getStringList("fields");
         if (rc.snapshots.fields.empty())
             outP.fail("fields", "at least one field (position and radius are always written)");
     }

@@ -3,8 +3,6 @@
 #include "core/Error.hpp"
 #include "io/AtomicFile.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -49,10 +47,9 @@ class Out {
     void raw(const void* p, std::size_t n) {
         if (n && ok_ && std::fwrite(p, 1, n, f_) != n) ok_ = false, errno_ = errno;
     }
-    /// Closes the file (its data on disk); throws if any write failed, saying why.
+    /// Closes the file; throws if any write failed, saying why (commitFile then puts it on
+    /// disk, checking that too).
     void close() {
-        if (ok_ && (std::fflush(f_) != 0 || ::fsync(::fileno(f_)) != 0))
-            ok_ = false, errno_ = errno;
         if (std::fclose(f_) != 0 && ok_) ok_ = false, errno_ = errno;
         f_ = nullptr;
         if (!ok_) throw RunError(std::strerror(errno_));
@@ -262,13 +259,17 @@ void writeRestartData(const fs::path& file, const Simulation& sim, const Restart
 
 } // namespace
 
-fs::path latestRestart(const fs::path& dir) {
+std::optional<fs::path> newestRestart(const fs::path& dir) {
     std::ifstream in(dir / "latest");
     std::string name;
-    if (!(in >> name) || !fs::exists(dir / name))
-        throw RunError("no restart found in " + dir.string() +
-                       " (run without -restart first, or check the restart output settings)");
+    if (!(in >> name) || !fs::exists(dir / name)) return std::nullopt;
     return dir / name;
+}
+
+fs::path latestRestart(const fs::path& dir) {
+    if (auto f = newestRestart(dir)) return *f;
+    throw RunError("no restart found in " + dir.string() +
+                   " (run without -restart first, or check the restart output settings)");
 }
 
 namespace {
@@ -314,21 +315,10 @@ void checkParticles(const fs::path& file, const ParticleStore& p, std::size_t ma
 /// Every material among the restart's particles meets the others and the walls through a law
 /// of the case (a case read afresh checks the same for the particles it makes).
 void checkInteractions(const fs::path& file, const ParticleStore& p, const Simulation& sim) {
-    std::set<int> mats(p.type.begin(), p.type.end()), walls;
-    for (const auto& w : sim.walls)
-        walls.insert(w->material());
-    for (int a : mats) {
-        for (int b : mats)
-            if (!sim.law(std::min(a, b), std::max(a, b)))
-                throw RunError(file.string() + ": the restart has particles of " +
-                               sim.materials[a].name + " and " + sim.materials[b].name +
-                               ", and the case has no interaction between them");
-        for (int w : walls)
-            if (!sim.law(a, w))
-                throw RunError(file.string() + ": the restart has particles of " +
-                               sim.materials[a].name + ", and the case has no interaction of " +
-                               "them with the walls' " + sim.materials[w].name);
-    }
+    const std::string missing = sim.missingLaws(std::set<int>(p.type.begin(), p.type.end()));
+    if (!missing.empty())
+        throw RunError(file.string() + ": the restart has particles that meet with no " +
+                       "interaction in the case: " + missing);
 }
 
 } // namespace
@@ -366,8 +356,9 @@ fs::path restartAt(const fs::path& dir, double time, double tolerance) {
     std::ostringstream at;
     at.precision(6);
     at << time;
-    throw RunError("no DEM restart at " + at.str() + " s in " + dir.string() + " (there are " +
-                   (found.empty() ? std::string("none") : "restarts at " + there.str()) + ")");
+    throw RestartNotFound(
+        "no DEM restart at " + at.str() + " s in " + dir.string() + " (there are " +
+        (found.empty() ? std::string("none") : "restarts at " + there.str()) + ")");
 }
 
 void readRestart(const fs::path& file, Simulation& sim, RestartExtras& extras) {

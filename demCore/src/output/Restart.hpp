@@ -8,10 +8,12 @@
 // atomically; the two newest files are kept.
 #pragma once
 
+#include "core/Error.hpp"
 #include "sim/Simulation.hpp"
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 
 namespace dem {
@@ -25,15 +27,24 @@ using RestartExtras = std::map<std::string, double>;
 void writeRestart(const std::filesystem::path& dir, const Simulation& sim,
                   const RestartExtras& extras);
 
-/// Path of the newest complete restart in `dir`; throws RunError if none.
+/// Path of the newest complete restart in `dir` (the one restart/latest names), if any.
+std::optional<std::filesystem::path> newestRestart(const std::filesystem::path& dir);
+
+/// The same; throws RunError if there is none.
 std::filesystem::path latestRestart(const std::filesystem::path& dir);
+
+/// restartAt found no restart at the time asked for.
+class RestartNotFound : public RunError {
+  public:
+    using RunError::RunError;
+};
 
 /// The time a restart file was written at, from its header alone; NaN if it is not one.
 double restartFileTime(const std::filesystem::path& file);
 
 /// The restart in `dir` written within `tolerance` of `time` (a coupled run continues from the
 /// fluid's start time, which need not be the newest); throws RunError naming the times there
-/// are.
+/// are (RestartNotFound).
 std::filesystem::path restartAt(const std::filesystem::path& dir, double time, double tolerance);
 
 /// Loads a restart into a simulation already set up from the same case (materials, laws,

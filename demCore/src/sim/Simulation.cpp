@@ -29,6 +29,26 @@ const ContactLaw* Simulation::law(int a, int b) const {
     return k < 0 ? nullptr : laws[k].get();
 }
 
+std::string Simulation::missingLaws(const std::set<int>& particleMaterials) const {
+    std::set<int> wallMats;
+    for (const auto& w : walls)
+        wallMats.insert(w->material());
+    std::string missing;
+    auto need = [&](int a, int b) {
+        if (law(a, b)) return;
+        const std::string pair = materials[a].name + "-" + materials[b].name;
+        if (missing.find(pair) == std::string::npos)
+            missing += (missing.empty() ? "" : ", ") + pair;
+    };
+    for (int a : particleMaterials) {
+        for (int b : particleMaterials)
+            need(std::min(a, b), std::max(a, b));
+        for (int w : wallMats)
+            need(a, w);
+    }
+    return missing;
+}
+
 int Simulation::materialIndex(const std::string& name) const {
     for (std::size_t k = 0; k < materials.size(); ++k)
         if (materials[k].name == name) return static_cast<int>(k);

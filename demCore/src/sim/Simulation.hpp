@@ -33,6 +33,7 @@
 #include <limits>
 #include <memory>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -94,6 +95,9 @@ class Simulation {
     /// Sets the law for a material pair (both orders).
     void setLaw(int a, int b, std::unique_ptr<ContactLaw> law);
     const ContactLaw* law(int a, int b) const;
+    /// The pairs that can meet without a law: among these particle materials, and each of them
+    /// with every wall's material ("glass-steel, ..."; empty when every pair has one).
+    std::string missingLaws(const std::set<int>& particleMaterials) const;
     int materialIndex(const std::string& name) const; ///< -1 if unknown
 
     /// Smallest binary collision time over all pairs present (particle-particle, particle-wall),
