@@ -35,7 +35,18 @@ foreach(src ${DEM_TEST_SOURCES})
   endif()
   # a skipped test shows as skipped, with its reason: one the hardware cannot run, or (only
   # under DEM_ALLOW_MISSING=1) one whose dependency is missing; else that fails (DEM_REQUIRE)
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60
+  # Alltest runs ctest -j2 with one OpenMP thread a test. A test that needs both cores (two
+  # threads or two runs at once: ", 2 cores" on its label line; every `cases` test) runs alone
+  # with two threads; one that starts MPI ranks (the coupled tests, or any that uses mpirun)
+  # runs alone: ranks oversubscribed beside another test wait for each other's time slices.
+  set(alone)
+  file(STRINGS ${src} mpiLine LIMIT_COUNT 1 REGEX "mpirun|CoupledSupport.hpp")
+  if(label STREQUAL "coupled" OR mpiLine)
+    set(alone RUN_SERIAL TRUE ENVIRONMENT OMP_NUM_THREADS=2)
+  elseif(label STREQUAL "cases" OR labelLine MATCHES "2 cores")
+    set(alone PROCESSORS 2 ENVIRONMENT OMP_NUM_THREADS=2)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label} ${alone}
                        SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endforeach()
 

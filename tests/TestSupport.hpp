@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -208,9 +209,21 @@ inline void addTurningMill(dem::Simulation& s, double length, const dem::LifterS
         std::make_unique<dem::MeshWall>("mill", 1, mo, dem::TriangleMesh(dem::millTriangles(m))));
 }
 
-/// A fresh empty directory under the build tree's temp area.
+/// The test this process runs, as a name part ("" when it runs them all): ctest runs each test
+/// in its own process (gtest's filter names it), two at a time under `ctest -j2`, and two tests
+/// of one suite must not share a directory.
+inline std::string runningTestTag() {
+    std::string f = GTEST_FLAG_GET(filter);
+    if (f.empty() || f == "*") return "";
+    for (char& c : f)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    return f.substr(0, 120) + "_";
+}
+
+/// A fresh empty directory under the temp area, one per running test.
 inline std::filesystem::path freshDir(const std::string& name) {
-    const auto d = std::filesystem::temp_directory_path() / ("demfoam_test_" + name);
+    const auto d =
+        std::filesystem::temp_directory_path() / ("demfoam_test_" + runningTestTag() + name);
     std::filesystem::remove_all(d);
     std::filesystem::create_directories(d);
     return d;

@@ -7,8 +7,14 @@
 
 #include "output/Restart.hpp"
 
+#include <chrono>
 #include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <thread>
 #include <vector>
+
+#include <sys/types.h>
 
 namespace fs = std::filesystem;
 
@@ -145,17 +151,122 @@ TEST(CoupledSettling, AnUnfinishedWriteIsNamedAndTheTimeBeforeItContinues) {
     EXPECT_NEAR(b[3], a[3], 3e-6) << "height";
     EXPECT_NEAR(b[6], a[6], 1e-5 * std::abs(a[6])) << "settling speed";
 
-    // killed after the fluid wrote 0.3 s, before the DEM's restart
+    // killed after the fluid wrote 0.3 s, before the DEM's restart: an explicit start there
+    // is refused, naming the time to remove
     for (const fs::path& f : restartsAt(0.3))
         fs::remove(f);
     ASSERT_TRUE(demtest::editFile(cut / "system/controlDict", "endTime         0.3;",
                                   "endTime         0.4;"));
+    ASSERT_TRUE(demtest::editFile(cut / "system/controlDict", "startFrom       latestTime;",
+                                  "startFrom       startTime;"));
+    ASSERT_TRUE(demtest::editFile(cut / "system/controlDict", "startTime       0;",
+                                  "startTime       0.3;"));
     EXPECT_NE(demtest::runIn(cut, demtest::shellQuote(DEM_FOAM_EXE), "log.demFoam3"), 0);
     const std::string log3 = demtest::readText(cut / "log.demFoam3");
     EXPECT_NE(log3.find("the fluid starts at 0.3 s, but no DEM restart at 0.3 s"),
               std::string::npos)
         << log3;
     EXPECT_NE(log3.find("remove the time directory 0.3"), std::string::npos) << log3;
+    // from the latest time, the unfinished 0.3 is moved aside and the run goes on from 0.2
+    ASSERT_TRUE(demtest::editFile(cut / "system/controlDict", "startFrom       startTime;",
+                                  "startFrom       latestTime;"));
+    ASSERT_EQ(demtest::runIn(cut, demtest::shellQuote(DEM_FOAM_EXE), "log.demFoam4"), 0)
+        << demtest::readText(cut / "log.demFoam4");
+    const std::string log4 = demtest::readText(cut / "log.demFoam4");
+    EXPECT_NE(log4.find("Moved aside: 0.3 -> 0.3.unfinished"), std::string::npos) << log4;
+    EXPECT_NE(log4.find("continues from 0.2 s"), std::string::npos) << log4;
+    EXPECT_TRUE(fs::is_directory(cut / "0.3.unfinished"));
+    EXPECT_TRUE(fs::is_directory(cut / "0.4"));
+}
+
+namespace {
+
+/// The newest of a function object's record directories (one a run, named by its start time)
+fs::path newestRecords(const fs::path& dir) {
+    fs::path newest;
+    double t = -1;
+    for (const auto& e : fs::directory_iterator(dir)) {
+        const double te = std::stod(e.path().filename().string());
+        if (te > t) t = te, newest = e.path();
+    }
+    return newest;
+}
+
+bool hasRestartNear(const fs::path& dir, double t) {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir / "restart", ec))
+        if (std::abs(dem::restartFileTime(e.path()) - t) < 2e-5) return true;
+    return false;
+}
+
+} // namespace
+
+TEST(CoupledSettling, KilledWhileWritingItRestartsFromTheLastCompleteTime) {
+    // kill -9 of demFoam, twice: once by itself after the fluid's fields of 0.1 s and before
+    // the DEM's restart there (the worst moment; DEMFOAM_TEST_KILL_BEFORE_RESTART), once from
+    // outside the moment the time directory 0.2 appears (wherever the write then is). Each time
+    // demFoam, started again as it was (startFrom latestTime), continues from the last complete
+    // time by itself, and the run ends where a run never killed does.
+    DEM_REQUIRE_DEMFOAM();
+    auto prepare = [](const std::string& tag) {
+        const fs::path dir = demtest::copyCase("coupled/settlingSphere", tag);
+        EXPECT_TRUE(demtest::editFile(dir / "system/controlDict", "endTime         0.6;",
+                                      "endTime         0.3;"));
+        EXPECT_TRUE(demtest::editFile(dir / "system/controlDict", "writeInterval   0.1;",
+                                      "writeInterval   0.02;"));
+        return dir;
+    };
+    const fs::path straight = prepare("killed_straight");
+    ASSERT_TRUE(demtest::meshAndRun(straight));
+    const fs::path dir = prepare("killed");
+    ASSERT_EQ(demtest::runIn(dir, "blockMesh", "log.blockMesh"), 0);
+    const std::string foam = demtest::shellQuote(DEM_FOAM_EXE);
+
+    // 1: killed between the fluid's fields and the DEM's restart of 0.1 s
+    EXPECT_EQ(demtest::runIn(dir, "DEMFOAM_TEST_KILL_BEFORE_RESTART=0.1 " + foam, "log.1"),
+              128 + SIGKILL);
+    ASSERT_TRUE(fs::is_directory(dir / "0.1"));
+    ASSERT_FALSE(hasRestartNear(dir, 0.1));
+    ASSERT_TRUE(hasRestartNear(dir, 0.08));
+
+    // 2: started again, killed from outside as 0.2 appears
+    const fs::path pidFile = dir / "pid";
+    ASSERT_EQ(demtest::shell("cd " + demtest::shellQuote(dir.string()) + " && (WM_PROJECT_DIR=" +
+                             demtest::shellQuote(DEM_OPENFOAM_PROJECT_DIR) + " exec " + foam +
+                             " > log.2 2>&1 & echo $! > pid)"),
+              0);
+    const pid_t pid = static_cast<pid_t>(std::stol(demtest::readText(pidFile)));
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(300);
+    while (!fs::exists(dir / "0.2") && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::microseconds(100));
+    ASSERT_TRUE(fs::exists(dir / "0.2")) << demtest::readText(dir / "log.2");
+    ::kill(pid, SIGKILL);
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    const std::string log2 = demtest::readText(dir / "log.2");
+    EXPECT_NE(log2.find("Moved aside: 0.1 -> 0.1.unfinished"), std::string::npos) << log2;
+    EXPECT_NE(log2.find("continues from 0.08 s"), std::string::npos) << log2;
+    EXPECT_EQ(log2.find("\nEnd\n"), std::string::npos) << "not killed before its end:\n" << log2;
+    std::printf("killed at 0.2 s with %zu files written there and %s DEM restart\n",
+                static_cast<std::size_t>(
+                    std::distance(fs::directory_iterator(dir / "0.2"), fs::directory_iterator())),
+                hasRestartNear(dir, 0.2) ? "its" : "no");
+
+    // 3: started again, to the end
+    ASSERT_EQ(demtest::runIn(dir, foam, "log.3"), 0) << demtest::readText(dir / "log.3");
+    const std::string log3 = demtest::readText(dir / "log.3");
+    EXPECT_NE(log3.find("Restarted from"), std::string::npos) << log3;
+    const auto a =
+        demtest::readRows(newestRecords(straight / "postProcessing/sphere") / "particle_0.dat")
+            .back();
+    const auto b =
+        demtest::readRows(newestRecords(dir / "postProcessing/sphere") / "particle_0.dat").back();
+    ASSERT_NEAR(a[0], 0.3, 1e-4);
+    ASSERT_NEAR(b[0], a[0], 1e-9);
+    // two restarts from written fields (10 digits): as one restart from a mid-run write
+    EXPECT_NEAR(b[3], a[3], 3e-6) << "height";
+    EXPECT_NEAR(b[6], a[6], 1e-5 * std::abs(a[6])) << "settling speed";
+    std::printf("after two kills: height %.3g m and speed %.3g of it from the unbroken run\n",
+                std::abs(b[3] - a[3]), std::abs(b[6] / a[6] - 1));
 }
 
 TEST(CoupledSettling, OnTwoRanksWithTheSphereOnOneItSettlesAsOnOne) {

@@ -1,4 +1,4 @@
-// ctest-label: unit
+// ctest-label: unit, 2 cores
 // The memory order of the particles (periodic spatial sort) does not change the dynamics beyond
 // round-off: contact history follows particles by id and keeps its orientation, wall history
 // moves with its particle. The number of OpenMP threads changes nothing at all: every load is

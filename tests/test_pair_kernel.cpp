@@ -1,4 +1,4 @@
-// ctest-label: unit
+// ctest-label: unit, 2 cores
 // The pair loop compiled for a law (its evaluate inlined, sim/PairSweep.hpp) gives the same
 // forces and torques as the generic loop that calls the law through the vtable; the batched
 // sphere loop (sim/BatchedSphereSweep.hpp) gives the scalar loop's, and its generic, AVX2 and

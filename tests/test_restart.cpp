@@ -1,4 +1,4 @@
-// ctest-label: unit
+// ctest-label: unit, 2 cores
 // N steps + restart + N steps equals 2N steps bit for bit (through the demRun executable).
 #include "TestSupport.hpp"
 

@@ -56,9 +56,12 @@ void CouplingSchedule::endOfStep(Time& runTime) {
         std::exit(128 + signal);
     }
     // The DEM restarts from every fluid write, written after the fluid's fields: a time with
-    // a DEM restart is complete, one without was stopped while writing (DemSide::start says so)
+    // a DEM restart is complete, one without was stopped while writing (setAsideUnfinishedTimes moves it aside)
     runTime.write();
-    if (runTime.writeTime()) dem_.saveRestart();
+    if (runTime.writeTime()) {
+        killBeforeRestartIfAsked(runTime);
+        dem_.saveRestart();
+    }
     runTime.printExecutionTime(Info);
 }
 

@@ -5,11 +5,85 @@
 #include "fixedValueFvPatchFields.H"
 #include "wallFvPatch.H"
 
+#include <csignal>
 #include <cstdlib>
+#include <sstream>
+#include <sys/types.h>
+#include <unistd.h>
 
 namespace demfoam {
 
 using namespace Foam;
+
+namespace {
+
+/// Where this rank's DEM keeps its restarts (DemSide::start: rank 0 the case's, the others
+/// their processor directory's)
+std::filesystem::path demRestartDir(const Time& runTime) {
+    const fileName dir =
+        Pstream::parRun() && !Pstream::master() ? runTime.path() / "dem" : runTime.globalPath();
+    return std::filesystem::path(static_cast<const std::string&>(dir)) / "restart";
+}
+
+bool hasDemRestartAt(const std::filesystem::path& dir, double time, double tolerance) {
+    try {
+        dem::restartAt(dir, time, tolerance);
+        return true;
+    } catch (const dem::RestartNotFound&) {
+        return false;
+    }
+}
+
+} // namespace
+
+void setAsideUnfinishedTimes(const argList& args) {
+    const Time probe(Time::controlDictName, args);
+    if (probe.controlDict().lookupOrDefault<word>("startFrom", "latestTime") != "latestTime" ||
+        probe.value() <= 0)
+        return;
+    // the DEM's time at a fluid write is within a fraction of a fluid step of it
+    const scalar tolerance = 0.5 * probe.deltaTValue();
+    const std::filesystem::path restarts = demRestartDir(probe);
+    instantList times;
+    for (const instant& t : probe.times())
+        if (t.name() != probe.constant()) times.append(t);
+    // the newest complete time here: one with a DEM restart, or the first (the initial state)
+    scalar complete = times.empty() ? probe.value() : times.first().value();
+    for (label i = times.size() - 1; i > 0; --i)
+        if (hasDemRestartAt(restarts, times[i].value(), tolerance)) {
+            complete = times[i].value();
+            break;
+        }
+    reduce(complete, minOp<scalar>());
+    if (complete >= probe.value() - tolerance) return;
+    std::ostringstream moved;
+    for (const instant& t : times) {
+        if (t.value() <= complete + tolerance) continue;
+        const std::filesystem::path from(static_cast<const std::string&>(probe.path() / t.name()));
+        std::filesystem::path to = from.string() + ".unfinished";
+        for (int n = 2; std::filesystem::exists(to); ++n)
+            to = from.string() + ".unfinished" + std::to_string(n);
+        std::error_code ec;
+        std::filesystem::rename(from, to, ec);
+        if (ec)
+            FatalErrorInFunction << "the time " << t.name() << " was not finished (no DEM restart "
+                                 << "at it) and could not be moved aside to " << to.string()
+                                 << ": " << ec.message() << exit(FatalError);
+        moved << " " << t.name() << " -> " << to.filename().string();
+    }
+    WarningInFunction << "the newest time" << (Pstream::parRun() ? "s (on some rank)" : "")
+                      << " had no DEM restart: the run was stopped while writing "
+                      << "(the DEM's restart is written after the fluid's fields). Moved aside"
+                      << (Pstream::parRun() ? " (in every processor*):" : ":") << moved.str().c_str()
+                      << ". The run continues from " << complete << " s, the last complete time"
+                      << endl;
+}
+
+void killBeforeRestartIfAsked(const Time& runTime) {
+    static const char* at = std::getenv("DEMFOAM_TEST_KILL_BEFORE_RESTART");
+    if (at && *at && runTime.value() >= std::atof(at) - 0.5 * runTime.deltaTValue())
+        ::kill(::getpid(), SIGKILL);
+}
 
 void PhaseTimes::add(double& to) {
     const clock::time_point now = clock::now();
@@ -81,7 +155,8 @@ void DemSide::start() {
             << runTime_.timeName() << " was not finished (the run was stopped while "
             << "writing it): remove the time directory " << runTime_.timeName()
             << (Pstream::parRun() ? " (in every processor*)" : "")
-            << " and start again from the time before it (startFrom latestTime)"
+            << " and start again from the time before it (startFrom latestTime moves such "
+            << "a time aside by itself)"
             << exit(FatalError);
     } catch (const std::exception& e) {
         FatalErrorInFunction << e.what() << exit(FatalError);

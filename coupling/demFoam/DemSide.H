@@ -25,6 +25,20 @@ struct PhaseTimes {
     void report(Foam::Ostream& os) const;
 };
 
+/// Before the solver makes its Time: a run that continues from its latest time (startFrom
+/// latestTime) and whose newest time directory has no DEM restart was stopped while writing
+/// that time (a kill, a crash, a lost machine: the DEM writes its restart after the fluid's
+/// fields, so a time with one is complete). Such times are moved aside, as <time>.unfinished
+/// (in each processor* of a parallel run; not a time name, so OpenFOAM skips it, and nothing is
+/// deleted), and the run continues from the newest time complete on every rank, saying so.
+/// Nothing changes otherwise; an explicit startTime without a DEM restart stays an error.
+void setAsideUnfinishedTimes(const Foam::argList& args);
+
+/// For tests of the above: with DEMFOAM_TEST_KILL_BEFORE_RESTART=t in the environment, the
+/// process kills itself (SIGKILL, as kill -9 does) after writing the fluid's fields of the
+/// first write time >= t, before the DEM's restart there.
+void killBeforeRestartIfAsked(const Foam::Time& runTime);
+
 class DemSide {
   public:
     /// Loads dem.yaml (a fatal error names the file and key on bad input) and checks it

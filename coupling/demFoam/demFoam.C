@@ -38,6 +38,8 @@ int main(int argc, char* argv[])
     argList::addNote("Transient incompressible CFD-DEM solver (OpenFOAM fluid, DEMFoam particles)");
 
     #include "setRootCase.H"
+    // a time the run was stopped while writing is moved aside before the fields are read
+    demfoam::setAsideUnfinishedTimes(args);
     #include "createTime.H"
     #include "createMesh.H"
 

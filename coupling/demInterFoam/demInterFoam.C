@@ -44,6 +44,8 @@ int main(int argc, char* argv[])
     );
 
     #include "setRootCase.H"
+    // a time the run was stopped while writing is moved aside before the fields are read
+    demfoam::setAsideUnfinishedTimes(args);
     #include "createTime.H"
     #include "createMesh.H"
 
