@@ -23,7 +23,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <future>
 
 namespace fs = std::filesystem;
 
@@ -34,7 +33,7 @@ const fs::path kCase = fs::path(DEM_SOURCE_DIR) / "cases/columnCollapse";
 fs::path runColumn(const fs::path& root, const std::string& a) {
     const fs::path run = root / ("a" + a);
     demtest::runPython(kCase / "makeColumn.py", {a, run.string()});
-    demtest::runDemRun(run, 1);
+    demtest::runDemRun(run, 2);
     return run;
 }
 
@@ -42,10 +41,10 @@ fs::path runColumn(const fs::path& root, const std::string& a) {
 
 TEST(ColumnCollapseCase, RunOutAndHeightFollowTheScalings) {
     const fs::path root = demtest::freshDir("case_columnCollapse");
-    // the two columns side by side, one per core
-    auto tall = std::async(std::launch::async, runColumn, root, std::string("3"));
+    // one after the other on both cores: side by side, the short column (23 s on one core)
+    // left the tall one (173 s) alone on its core for most of the test
+    const fs::path high = runColumn(root, "3");
     const fs::path low = runColumn(root, "0.5");
-    const fs::path high = tall.get();
     ASSERT_TRUE(demtest::runPython(kCase / "collapse.py", {low.string(), high.string()},
                                    root / "collapse.txt"));
     std::printf("%s", demtest::readText(root / "collapse.txt").c_str());

@@ -1,7 +1,7 @@
 // ctest-label: cases
 // cases/drumMixer, short: the 4 rpm drum as the study runs it, but the spheres for one turn
-// after the colours are set at 5 s (20 s) and the blocky superquadrics only until 4.5 s, side by
-// side, read by the study's analyse.py. The study's bands (README.md):
+// after the colours are set at 5 s (20 s) and the blocky superquadrics only until 4.5 s,
+// one after the other, read by the study's analyse.py. The study's bands (README.md):
 // - the flowing charge's dynamic angle from 3 s on: blocks (m = 4, b/a = 0.8, c/a = 0.7) at
 //   least 5 degrees steeper than spheres of the same volume (the study: 40.8 against 31.4);
 //   a shape contact that fell back to the bounding or the volume sphere would miss it;
@@ -14,7 +14,6 @@
 
 #include <gtest/gtest.h>
 
-#include <future>
 #include <map>
 #include <sstream>
 
@@ -34,7 +33,7 @@ fs::path runVariant(const fs::path& root, const std::string& name, bool blocks) 
                                           "exponent: 4, aspectRatioB: 0.8, aspectRatioC: 0.7}\n"});
     std::ofstream(run / "dem.yaml")
         << demtest::edited(demtest::readText(kCase / "dem.yaml"), subs, "cases/drumMixer/dem.yaml");
-    demtest::runDemRun(run, 1);
+    demtest::runDemRun(run, 2);
     return run;
 }
 
@@ -62,9 +61,10 @@ std::map<std::string, std::vector<double>> readAnalysis(const fs::path& file) {
 
 TEST(DrumMixerCase, BlocksFlowSteeperAndSpheresMix) {
     const fs::path root = demtest::freshDir("case_drumMixer");
-    auto blocks = std::async(std::launch::async, runVariant, root, std::string("blocks"), true);
+    // one after the other on both cores: side by side, the spheres (134 s on one core) left
+    // the blocks (330 s) alone on theirs for most of the test
+    const fs::path block = runVariant(root, "blocks", true);
     const fs::path spheres = runVariant(root, "spheres", false);
-    const fs::path block = blocks.get();
     ASSERT_TRUE(demtest::runPython(kCase / "analyse.py",
                                    {"--from", "3", spheres.string(), block.string()},
                                    root / "analysis.txt"));

@@ -4,7 +4,8 @@
 // that crosses it must end the run with a message that names the file, the system's reason and
 // what is intact; the earlier snapshots (and the XDMF that lists them) and the last complete
 // restart must be left whole, no temporary file behind; and once the space is back, -restart
-// must finish the run as if it had never stopped (bit for bit against an unbroken run).
+// must finish the run as if it had never stopped (bit for bit against an unbroken run). A
+// function's record that does not fit stops the run too, naming the function.
 #include "TestSupport.hpp"
 
 #include "output/SnapshotWriter.hpp"
@@ -24,7 +25,7 @@ namespace {
 
 // a small rotating drum: snapshots of 73 kB, restarts of 76 kB (measured), so a limit between
 // the two lets the snapshots through and stops at the first restart
-std::string caseText(double endTime) {
+std::string caseText(double endTime, const std::string& functions = "") {
     std::ostringstream s;
     s << "time: {endTime: " << endTime << R"(, timeStep: 2.0e-5}
 materials:
@@ -50,13 +51,14 @@ output:
   particles: {interval: 0.01}
   restart: {interval: 0.02}
   log: {interval: 0.02}
-)";
+)" << functions;
     return s.str();
 }
 
 /// demRun on dir; with kib > 0 under a file-size limit of that many KiB. Returns the exit code.
-int run(const fs::path& dir, double endTime, bool restart, long kib = 0) {
-    std::ofstream(dir / "dem.yaml") << caseText(endTime);
+int run(const fs::path& dir, double endTime, bool restart, long kib = 0,
+        const std::string& functions = "") {
+    std::ofstream(dir / "dem.yaml") << caseText(endTime, functions);
     std::string cmd = std::string(DEM_RUN_EXE) + " " + dir.string() + (restart ? " -restart" : "") +
                       " -threads 1";
     if (kib > 0)
@@ -161,4 +163,24 @@ TEST(FullDisk, AFailedSnapshotWriteLeavesTheEarlierOnesListedAndWhole) {
     EXPECT_FALSE(fs::exists(d / "particles" / "particles_0000002500.h5"));
     EXPECT_EQ(demtest::readText(d / "particles" / "particles.xdmf"), index);
     EXPECT_EQ(checkIndex(d), 5);
+}
+
+TEST(FullDisk, AFailedRecordWriteStopsTheRunNamingTheFunction) {
+    // an energy record every step (about 115 B a row): its file crosses the limit at 0.013 s,
+    // before the first restart. Before, the stream's failure went unseen: the run
+    // ended "successfully" with a record file cut at the limit.
+    const fs::path d = demtest::freshDir("fulldisk_records");
+    EXPECT_EQ(run(d, 0.04, false, 74, "functions:\n  books: {type: energy}\n"), 1);
+    const std::string log = demtest::readText(d / "log.run");
+    EXPECT_NE(log.find("function 'books': cannot write its records in " +
+                       (d / "postProcessing" / "books" / "0").string() +
+                       ": File too large (a full disk or a file-size limit)"),
+              std::string::npos)
+        << log;
+    EXPECT_NE(log.find("Intact: no restart yet, the snapshots up to t = 0.01 s (particles/"
+                       "particles.xdmf lists them). Free space (or raise the file-size limit) and "
+                       "run it again (there is no restart to continue from)."),
+              std::string::npos)
+        << log;
+    EXPECT_EQ(fs::file_size(d / "postProcessing" / "books" / "0" / "energy.dat"), 74u * 1024);
 }

@@ -7,6 +7,7 @@
 #
 #   tools/fuzz/run.sh [RUNS] [TARGET ...]     RUNS default 1000000; targets default all four
 #   JOBS=2 tools/fuzz/run.sh                  run that many targets side by side
+#   WORKERS=2 tools/fuzz/run.sh RUNS caseFile  split a target's RUNS over that many processes
 #   KEEP=150                                  files per target kept in tests/fuzz/corpus
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -63,10 +64,19 @@ run_one() {
     mkdir -p "$work" "$build/logs" "tests/fuzz/crashers/$t"
     # -timeout: an input taking over 10 s is a hang; -rss_limit_mb: one over 2 GB a runaway
     # allocation; outputs of the code under test go to the log's end only on a finding
-    OMP_NUM_THREADS=1 "$build/tests/fuzz/fuzz_$t" -runs="$runs" -timeout=10 -rss_limit_mb=2048 \
-        -max_len=65536 -close_fd_mask=1 -print_final_stats=1 \
-        -artifact_prefix="tests/fuzz/crashers/$t/" \
-        "$work" "tests/fuzz/corpus/$t" "$seeds/$t" >"$log" 2>&1 || echo "$t: FINDING (see $log)"
+    # WORKERS processes share the target's executions (each runs RUNS / WORKERS from the same
+    # corpus; new inputs go to the shared work folder), logs $t.log, $t.2.log, ...
+    local w wlog
+    for ((w = 1; w <= workers; ++w)); do
+        wlog=$log
+        [ "$w" = 1 ] || wlog=$build/logs/$t.$w.log
+        OMP_NUM_THREADS=1 "$build/tests/fuzz/fuzz_$t" -runs=$((runs / workers)) -timeout=10 \
+            -rss_limit_mb=2048 -max_len=65536 -close_fd_mask=1 -print_final_stats=1 \
+            -seed="$((1000 + w))" -artifact_prefix="tests/fuzz/crashers/$t/" \
+            "$work" "tests/fuzz/corpus/$t" "$seeds/$t" >"$wlog" 2>&1 ||
+            echo "$t: FINDING (see $wlog)" &
+    done
+    wait
     # the kept corpus: the smallest set with the coverage of all seen so far
     local merged=$build/merged/$t
     rm -rf "$merged"
@@ -82,15 +92,24 @@ run_one() {
 }
 
 export -f run_one
-export build runs seeds KEEP
+workers=${WORKERS:-1}
+export build runs seeds KEEP workers
 printf '%s\n' "${targets[@]}" | xargs -P "$jobs" -I{} bash -c 'run_one {}'
 
 printf '\n%-12s %12s %8s %8s %10s %s\n' target executions "exec/s" coverage "corpus" crashers
 for t in "${targets[@]}"; do
-    log=$build/logs/$t.log
-    execs=$(grep -ao 'stat::number_of_executed_units: [0-9]*' "$log" | awk '{print $2}' | tail -1)
-    speed=$(grep -ao 'stat::average_exec_per_sec: *[0-9]*' "$log" | awk '{print $2}' | tail -1)
-    cov=$(grep -ao 'cov: [0-9]*' "$log" | tail -1 | awk '{print $2}')
+    logs=("$build/logs/$t.log")
+    for ((w = 2; w <= workers; ++w)); do logs+=("$build/logs/$t.$w.log"); done
+    # executions and exec/s summed over the workers, coverage the highest any reached
+    execs=$(for l in "${logs[@]}"; do
+        grep -ao 'stat::number_of_executed_units: [0-9]*' "$l" | awk '{print $2}' | tail -1
+    done | awk '{s += $1} END {print s}')
+    speed=$(for l in "${logs[@]}"; do
+        grep -ao 'stat::average_exec_per_sec: *[0-9]*' "$l" | awk '{print $2}' | tail -1
+    done | awk '{s += $1} END {print s}')
+    cov=$(for l in "${logs[@]}"; do
+        grep -ao 'cov: [0-9]*' "$l" | tail -1 | awk '{print $2}'
+    done | sort -n | tail -1)
     printf '%-12s %12s %8s %8s %10s %s\n' "$t" "${execs:-?}" "${speed:-?}" "${cov:-?}" \
         "$(ls "tests/fuzz/corpus/$t" | wc -l)" "$(ls "tests/fuzz/crashers/$t" | wc -l)"
 done

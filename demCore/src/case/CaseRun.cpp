@@ -196,7 +196,10 @@ std::string CaseRun::whatIsIntact() const {
     if (!snaps.snapshots().empty())
         s += ", the snapshots up to t = " + timeName(snaps.snapshots().back().time) +
              " s (particles/particles.xdmf lists them)";
-    return s + ". Free space (or raise the file-size limit) and continue with -restart.";
+    return s + (newestRestart(c.dir / "restart")
+                    ? ". Free space (or raise the file-size limit) and continue with -restart."
+                    : ". Free space (or raise the file-size limit) and run it again (there is no "
+                      "restart to continue from).");
 }
 
 void CaseRun::saveRestart() {
@@ -232,6 +235,16 @@ void CaseRun::saveRestart() {
 }
 
 bool CaseRun::advanceTo(double tEnd) {
+    try {
+        return advanceSteps(tEnd);
+    } catch (const WriteError& e) {
+        // a function's records, an outlet's or a function state that did not fit (a snapshot
+        // or restart says what is intact itself, as a RunError)
+        throw RunError(e.what() + whatIsIntact());
+    }
+}
+
+bool CaseRun::advanceSteps(double tEnd) {
     while (sim.time() < tEnd - 0.5 * sim.dt) {
         sim.step();
         const ContactStats& st = sim.contactStats();
@@ -291,7 +304,7 @@ bool CaseRun::advanceTo(double tEnd) {
             writeSnapshot();
             sim.closeCollisions();
             for (auto& f : rc.functions)
-                f->end(sim);
+                f->finish(sim);
             log << "\nStopped by signal " << sig << " at time " << t
                 << "; restart written. Continue with: demRun " << c.dir.string() << " -restart\n";
             stoppedBy_ = sig;
@@ -307,8 +320,12 @@ int CaseRun::finish() {
     writeSnapshot();
     saveRestart();
     sim.closeCollisions();
-    for (auto& f : rc.functions)
-        f->end(sim);
+    try {
+        for (auto& f : rc.functions)
+            f->finish(sim);
+    } catch (const WriteError& e) {
+        throw RunError(e.what() + whatIsIntact());
+    }
 
     const double wallS =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

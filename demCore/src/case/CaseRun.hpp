@@ -28,6 +28,8 @@ class CaseRun {
     void saveRestart();
 
   private:
+    /// advanceTo's steps (advanceTo adds what is intact to a failed record's write)
+    bool advanceSteps(double t);
     /// Writes the step's snapshot; a failed write (a full disk) stops the run saying what of
     /// its outputs is intact.
     void writeSnapshot();

@@ -19,4 +19,12 @@ class RunError : public std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+/// A file that could not be written (a full disk, a file-size limit, a lost mount): the
+/// message names the file and the system's reason. The run that meets it stops; the driver adds
+/// what is intact.
+class WriteError : public RunError {
+  public:
+    using RunError::RunError;
+};
+
 } // namespace dem

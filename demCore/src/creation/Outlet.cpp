@@ -4,6 +4,8 @@
 #include "io/AtomicFile.hpp"
 #include "sim/Simulation.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <iomanip>
 #include <sstream>
 
@@ -22,8 +24,9 @@ bool Outlet::removes(const Vec3& x) const {
 void Outlet::start(const Simulation& sim, const std::filesystem::path& caseDir) {
     const auto dir = caseDir / "postProcessing" / name_ / timeName(sim.time());
     std::filesystem::create_directories(dir);
-    out_.open(dir / "removed.dat", std::ios::trunc);
-    if (!out_) throw RunError("cannot write " + (dir / "removed.dat").string());
+    file_ = dir / "removed.dat";
+    out_.open(file_, std::ios::trunc);
+    if (!out_) throw WriteError("cannot write " + file_.string() + ": " + std::strerror(errno));
     out_ << "# time id diameter mass n1 n2 a b c x y z vx vy vz\n" << std::setprecision(10);
 }
 
@@ -52,7 +55,10 @@ bool Outlet::apply(Simulation& sim) {
         p.removeSwap(k);
         removed = true;
     }
-    if (removed && out_.is_open()) out_.flush();
+    if (removed && out_.is_open() && !out_.flush())
+        throw WriteError("outlet '" + name_ + "': cannot write " + file_.string() + ": " +
+                         (errno ? std::strerror(errno) : "the write failed") +
+                         " (a full disk or a file-size limit)");
     return removed;
 }
 

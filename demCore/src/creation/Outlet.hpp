@@ -33,6 +33,7 @@ class Outlet final : public ParticleExchange {
 
   private:
     OutletSpec spec_;
+    std::filesystem::path file_;
     std::ofstream out_;
     double mass_ = 0.0, count_ = 0.0;
 };

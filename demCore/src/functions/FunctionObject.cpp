@@ -7,6 +7,8 @@
 #include "sim/Simulation.hpp"
 #include "walls/MeshWall.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <iomanip>
 
 namespace dem {
@@ -17,14 +19,30 @@ FunctionObject::FunctionObject(std::string name, const Dict& d) : name_(std::mov
     interval_ = d.getNonNegative("interval", 0.0);
 }
 
+template <class F> void FunctionObject::checkingRecords(F&& what) {
+    try {
+        what();
+    } catch (const std::ios_base::failure&) {
+        // the failed write(2) set errno; the stream's own error code only says "iostream error"
+        const int err = errno;
+        throw WriteError("function '" + name_ + "': cannot write its records in " +
+                         datDir_.string() + ": " + (err ? std::strerror(err) : "the write failed") +
+                         " (a full disk or a file-size limit)");
+    }
+}
+
 void FunctionObject::maybeExecute(const Simulation& sim, bool force) {
     const double t = sim.time();
     if (t == lastTime_) return;
     if (!force) everyStep(sim);
     if (force || interval_ <= 0.0 || t >= lastTime_ + interval_ * (1.0 - 1e-9)) {
-        execute(sim);
+        checkingRecords([&] { execute(sim); });
         lastTime_ = t;
     }
+}
+
+void FunctionObject::finish(const Simulation& sim) {
+    checkingRecords([&] { end(sim); });
 }
 
 std::size_t FunctionObject::wallNamed(const Simulation& sim, const std::string& wall) const {
@@ -94,7 +112,10 @@ std::ofstream FunctionObject::openDat(const fs::path& caseDir, double startTime,
                                       const std::vector<std::string>& columns) {
     const fs::path dir = outputDir(caseDir, startTime);
     std::ofstream out(dir / file, std::ios::trunc);
-    if (!out) throw RunError("cannot write " + (dir / file).string());
+    if (!out)
+        throw WriteError("cannot write " + (dir / file).string() + ": " + std::strerror(errno));
+    datDir_ = dir;
+    out.exceptions(std::ios::badbit);
     out << "#";
     for (const auto& c : columns)
         out << " " << c;

@@ -28,12 +28,17 @@ class FunctionObject {
 
     /// Opens outputs under caseDir/postProcessing/<name>/<timeName(startTime)>/.
     virtual void start(const Simulation& sim, const std::filesystem::path& caseDir) = 0;
-    /// Called after every step; acts when its interval has passed.
+    /// Called after every step; acts when its interval has passed. A record that could not be
+    /// written (a .dat stream's flush failed: a full disk) throws WriteError naming the function,
+    /// its directory and the system's reason.
     void maybeExecute(const Simulation& sim, bool force = false);
     /// A restarted run: the records go on every interval from the restart time t, as they
     /// would have in a run never stopped (no record at t itself: the stopped run wrote it).
     void resumeAt(double t) { lastTime_ = t; }
+    /// At the run's end: the last record and any summary files (the default: a record now).
     virtual void end(const Simulation& sim) { maybeExecute(sim, true); }
+    /// end(), its records checked as maybeExecute's are (the driver calls this).
+    void finish(const Simulation& sim);
     /// Called after every step, after maybeExecute, for a function that changes the case as it
     /// runs (wear moves a mesh wall's surface); the others do nothing.
     virtual void adjust(Simulation& /*sim*/) {}
@@ -68,13 +73,20 @@ class FunctionObject {
     int materialNamed(const Simulation& sim, const std::string& material) const;
     /// caseDir/postProcessing/<name>/<timeName(startTime)>/, created.
     std::filesystem::path outputDir(const std::filesystem::path& caseDir, double startTime) const;
-    /// Opens a .dat file (truncating) with a '#' header line of column names.
+    /// Opens a .dat file (truncating) with a '#' header line of column names. Its stream throws
+    /// on a failed write (badbit), which maybeExecute and finish turn into a WriteError: every
+    /// function flushes after its rows, so a full disk is met at the record that did not fit.
     std::ofstream openDat(const std::filesystem::path& caseDir, double startTime,
                           const std::string& file, const std::vector<std::string>& columns);
 
     std::string name_;
     double interval_ = 0.0; ///< simulated seconds between records (0: every step)
     double lastTime_ = -1e300;
+
+  private:
+    /// `what` with a failed record's WriteError (the directory of the last .dat opened)
+    template <class F> void checkingRecords(F&& what);
+    std::filesystem::path datDir_;
 };
 
 } // namespace dem

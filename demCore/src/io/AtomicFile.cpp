@@ -35,28 +35,28 @@ void commitFile(const fs::path& tmp, const fs::path& target) {
         const std::string why = std::strerror(errno);
         std::error_code ec;
         fs::remove(tmp, ec);
-        throw RunError("cannot write " + target.string() + ": " + why);
+        throw WriteError("cannot write " + target.string() + ": " + why);
     }
     std::error_code ec;
     fs::rename(tmp, target, ec);
     if (ec)
-        throw RunError("cannot rename " + tmp.string() + " to " + target.string() + ": " +
-                       ec.message());
+        throw WriteError("cannot rename " + tmp.string() + " to " + target.string() + ": " +
+                         ec.message());
     syncPath(target.parent_path().empty() ? fs::path(".") : target.parent_path(), true);
 }
 
 void writeFileAtomically(const fs::path& target, const char* data, std::size_t size) {
     const fs::path tmp = temporaryPathFor(target);
     FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) throw RunError("cannot write " + target.string() + ": " + std::strerror(errno));
+    if (!f) throw WriteError("cannot write " + target.string() + ": " + std::strerror(errno));
     const bool ok = std::fwrite(data, 1, size, f) == size && std::fflush(f) == 0;
     const int err = ok ? 0 : errno;
     if (std::fclose(f) != 0 || !ok) {
         const std::string why = std::strerror(err ? err : errno);
         std::error_code ec;
         fs::remove(tmp, ec);
-        throw RunError("cannot write " + target.string() + ": " + why +
-                       " (a full disk or a file-size limit?)");
+        throw WriteError("cannot write " + target.string() + ": " + why +
+                         " (a full disk or a file-size limit?)");
     }
     commitFile(tmp, target);
 }
