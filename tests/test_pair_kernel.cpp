@@ -285,3 +285,43 @@ TEST_P(ThreadCount, JammedLatticeRunsTheSameToTheLastBit) {
 
 INSTANTIATE_TEST_SUITE_P(Loops, ThreadCount, ::testing::Bool(),
                          [](const auto& info) { return info.param ? "scalar" : "batched"; });
+
+// The near list (NeighbourList::refreshNear) changes which pairs the batched loop tests, never
+// which touch: 3000 steps of the agitated jammed lattice with it, and with the whole list, end
+// in the same positions, spins and springs to the last bit, on one thread and on two. The near
+// skin is small here (a tenth of the skin) so that it is drawn again many times.
+TEST(NearList, TheBatchedLoopGivesTheWholeListsNumbers) {
+    const int before = omp_get_max_threads();
+    for (const int threads : {1, 2}) {
+        omp_set_num_threads(threads); // the lattice's initialise takes the threads
+        auto whole = jammedLattice(false, false, 32), near = jammedLattice(false, false, 32);
+        whole->nearSkinFraction = 0.0;
+        near->nearSkinFraction = 0.1;
+        const std::size_t wholeDraws = whole->neighbourList().nearDraws(); // initialise's
+        for (int k = 0; k < 3000; ++k) {
+            whole->step();
+            near->step();
+        }
+        ASSERT_GT(whole->contactStats().contacts, 500u);
+        EXPECT_EQ(whole->contactStats().contacts, near->contactStats().contacts);
+        EXPECT_TRUE(whole->particles.x == near->particles.x) << threads << " threads";
+        EXPECT_TRUE(whole->particles.omega == near->particles.omega) << threads << " threads";
+        const auto& hw = whole->neighbourList().history();
+        const auto& hn = near->neighbourList().history();
+        ASSERT_EQ(hw.size(), hn.size());
+        std::size_t springs = 0;
+        for (std::size_t k = 0; k < hw.size(); ++k) {
+            EXPECT_TRUE(hw[k].tangentialSpring == hn[k].tangentialSpring) << "slot " << k;
+            springs += hw[k].tangentialSpring != Vec3::Zero();
+        }
+        EXPECT_GT(springs, 200u);
+        // drawn many times, and holding fewer pairs than the whole list
+        const NeighbourList& nl = near->neighbourList();
+        EXPECT_GT(nl.nearDraws(), nl.builds() + 20) << "builds " << nl.builds();
+        EXPECT_EQ(whole->neighbourList().nearDraws(), wholeDraws);
+        EXPECT_LT(nl.nearSlots().size(), nl.nPairs());
+        std::printf("%d threads: %zu builds, %zu near draws, %zu of %zu pairs near\n", threads,
+                    nl.builds(), nl.nearDraws(), nl.nearSlots().size(), nl.nPairs());
+    }
+    omp_set_num_threads(before);
+}

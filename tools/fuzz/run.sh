@@ -8,6 +8,7 @@
 #   tools/fuzz/run.sh [RUNS] [TARGET ...]     RUNS default 1000000; targets default all four
 #   JOBS=2 tools/fuzz/run.sh                  run that many targets side by side
 #   WORKERS=2 tools/fuzz/run.sh RUNS caseFile  split a target's RUNS over that many processes
+#   MAX_TIME=3600                             stop each process after that many seconds
 #   KEEP=150                                  files per target kept in tests/fuzz/corpus
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -72,6 +73,7 @@ run_one() {
         [ "$w" = 1 ] || wlog=$build/logs/$t.$w.log
         OMP_NUM_THREADS=1 "$build/tests/fuzz/fuzz_$t" -runs=$((runs / workers)) -timeout=10 \
             -rss_limit_mb=2048 -max_len=65536 -close_fd_mask=1 -print_final_stats=1 \
+            -max_total_time="${MAX_TIME:-0}" \
             -seed="$((1000 + w))" -artifact_prefix="tests/fuzz/crashers/$t/" \
             "$work" "tests/fuzz/corpus/$t" "$seeds/$t" >"$wlog" 2>&1 ||
             echo "$t: FINDING (see $wlog)" &
@@ -93,7 +95,7 @@ run_one() {
 
 export -f run_one
 workers=${WORKERS:-1}
-export build runs seeds KEEP workers
+export build runs seeds KEEP workers MAX_TIME
 printf '%s\n' "${targets[@]}" | xargs -P "$jobs" -I{} bash -c 'run_one {}'
 
 printf '\n%-12s %12s %8s %8s %10s %s\n' target executions "exec/s" coverage "corpus" crashers

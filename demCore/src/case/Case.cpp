@@ -50,6 +50,9 @@ std::unique_ptr<Case> loadCase(const fs::path& caseDir) {
         dMin = std::min(dMin, 2 * e.radius);
     if (!std::isfinite(dMin)) dMin = 0.0;
     sim.skin = nb.getNonNegative("skin", 0.25 * dMin);
+    sim.nearSkinFraction = nb.getNonNegative("nearSkinFraction", sim.nearSkinFraction);
+    if (sim.nearSkinFraction > 1.0)
+        nb.fail("nearSkinFraction", "a fraction of the skin from 0 (off) to 1");
     nb.rejectUnknown();
     const Dict integ = root.subOrEmpty("integration");
     sim.sphereOrientation = integ.getBool("sphereOrientation", true);

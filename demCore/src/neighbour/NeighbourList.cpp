@@ -361,6 +361,60 @@ bool NeighbourList::needsRebuild(const ParticleStore& p, int threads, bool* nonF
     return most > lim2;
 }
 
+void NeighbourList::refreshNear(const ParticleStore& p, double nearSkin, int threads) {
+    const std::size_t n = p.size();
+    const Vec3* x = p.x.data();
+    bool stale = nearBuild_ != builds_ || nearSkin != nearSkin_ || xNear_.size() != n ||
+                 offset_.size() != n + 1;
+    if (!stale) {
+        const Vec3* ref = xNear_.data();
+        double most = 0.0;
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(max : most)
+        for (std::size_t i = 0; i < n; ++i)
+            most = std::max(most, (x[i] - ref[i]).squaredNorm());
+        // NaN passes over max: the step's own check (needsRebuild) stops such a run
+        stale = most > 0.25 * nearSkin * nearSkin;
+    }
+    if (!stale || offset_.size() != n + 1) return;
+    const double* rad = p.radius.data();
+    auto near = [&](std::size_t i, std::uint32_t j) {
+        const double rs = rad[i] + rad[j] + nearSkin;
+        return (x[i] - x[j]).squaredNorm() < rs * rs;
+    };
+    // count, sum, fill: the same list on any number of threads
+    nearOffset_.assign(n + 1, 0);
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (std::size_t i = 0; i < n; ++i) {
+        std::uint32_t c = 0;
+        for (std::uint32_t k = offset_[i]; k < offset_[i + 1]; ++k)
+            c += near(i, neighbour_[k]);
+        nearOffset_[i + 1] = c;
+    }
+    for (std::size_t i = 0; i < n; ++i)
+        nearOffset_[i + 1] += nearOffset_[i];
+    nearSlot_.resize(nearOffset_[n]);
+    nearNeighbour_.resize(nearOffset_[n]);
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (std::size_t i = 0; i < n; ++i) {
+        std::uint32_t q = nearOffset_[i];
+        for (std::uint32_t k = offset_[i]; k < offset_[i + 1]; ++k) {
+            const std::uint32_t j = neighbour_[k];
+            if (near(i, j)) {
+                nearSlot_[q] = k;
+                nearNeighbour_[q++] = j;
+            } else {
+                // apart, and staying apart until the next draw: as the pair loop does for a
+                // pair it finds apart (a multiply, as there)
+                history_[k].tangentialSpring *= 0.0;
+            }
+        }
+    }
+    xNear_.assign(x, x + n);
+    nearSkin_ = nearSkin;
+    nearBuild_ = builds_;
+    ++nearDraws_;
+}
+
 std::vector<SavedContact> NeighbourList::saveContacts(const ParticleStore& p,
                                                       std::vector<NarrowPhaseHint>* hints) const {
     std::vector<SavedContact> out;

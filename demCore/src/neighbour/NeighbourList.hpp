@@ -54,6 +54,20 @@ class NeighbourList {
     /// not finite (a run that blew up: the same pass, so the check costs nothing).
     bool needsRebuild(const ParticleStore& p, int threads = 1, bool* nonFinite = nullptr) const;
 
+    /// The near list: the listed pairs closer than ri + rj + nearSkin when it was drawn, in the
+    /// list's order, as slots into it (nearSlots: the slot, nearNeighbours: j, per row between
+    /// nearOffsets). It is drawn again after every build and whenever a particle has moved half
+    /// of nearSkin since; the pairs it leaves out are apart until then, and their springs are
+    /// zeroed as the pair loop zeroes those of pairs found apart. So a loop over the near list
+    /// meets the same touching pairs in the same order as one over the whole list (the same
+    /// numbers, to the last bit) and tests fewer that are apart: the skin must cover the
+    /// travel between rebuilds (~200 steps), the near skin only that between redraws.
+    void refreshNear(const ParticleStore& p, double nearSkin, int threads = 1);
+    const std::vector<std::uint32_t>& nearOffsets() const { return nearOffset_; }
+    const std::vector<std::uint32_t>& nearSlots() const { return nearSlot_; }
+    const std::vector<std::uint32_t>& nearNeighbours() const { return nearNeighbour_; }
+    std::size_t nearDraws() const { return nearDraws_; }
+
     std::size_t nPairs() const { return neighbour_.size(); }
     std::size_t builds() const { return builds_; }
 
@@ -122,6 +136,12 @@ class NeighbourList {
     std::vector<ParticleId> idOf_; ///< ids at the last build, to re-key history
     double skin_ = 0.0;
     std::size_t builds_ = 0;
+
+    std::vector<std::uint32_t> nearOffset_, nearSlot_, nearNeighbour_;
+    std::vector<Vec3> xNear_; ///< positions when the near list was drawn
+    double nearSkin_ = -1.0;
+    std::size_t nearBuild_ = 0; ///< builds_ when it was drawn
+    std::size_t nearDraws_ = 0;
 
     // scratch kept between builds so a rebuild allocates nothing once warm
     std::vector<int> level_;

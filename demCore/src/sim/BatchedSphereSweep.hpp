@@ -32,7 +32,7 @@ namespace dem {
 
 namespace detail {
 
-/// Where the picking stopped: the next list slot to look at, in row i.
+/// Where the picking stopped: the next list slot (or near-list entry) to look at, in row i.
 struct BatchCursor {
     std::size_t i;
     std::uint32_t k;
@@ -45,25 +45,29 @@ struct BatchLanes {
     std::uint32_t k[SphereContactBatch::kLanes];
 };
 
-/// Collects touching pairs of rows [cur.i, end) from slot cur.k on into the lanes, until the
+/// Collects touching pairs of rows [cur.i, end) from entry cur.k on into the lanes, until the
 /// batch is full, the rows end, or a pair needs another law than the batch's (then `law` is
-/// left for the next batch to take up). Pairs found apart get a fresh spring.
-template <class Law>
+/// left for the next batch to take up). Pairs found apart get a fresh spring. Near: the rows
+/// of the near list (PairSweep::nearOffset), else of the whole list.
+template <class Law, bool Near>
 DEM_ALWAYS_INLINE void pickTouching(const PairSweep& s, BatchCursor& cur, std::size_t end,
                                     const Law*& law, SphereContactBatch& b, BatchLanes& lanes) {
     constexpr unsigned L = SphereContactBatch::kLanes;
     const Vec3* x = s.p.x.data();
     const double* rad = s.p.radius.data();
     const int* type = s.p.type.data();
+    const std::uint32_t* rows = Near ? s.nearOffset : s.offset;
+    const std::uint32_t* other = Near ? s.nearNeighbour : s.neighbour;
     b.n = 0;
-    for (; cur.i < end; cur.k = s.offset[++cur.i]) {
+    for (; cur.i < end; cur.k = rows[++cur.i]) {
         const std::size_t i = cur.i;
         const Vec3 xi = x[i];
         const double ri = rad[i];
         const ContactLaw* const* lawRow = s.lawOfTypes + type[i] * s.nTypes;
-        const std::uint32_t kEnd = s.offset[i + 1];
-        for (std::uint32_t k = cur.k; k < kEnd; ++k) {
-            const std::uint32_t j = s.neighbour[k];
+        const std::uint32_t qEnd = rows[i + 1];
+        for (std::uint32_t q = cur.k; q < qEnd; ++q) {
+            const std::uint32_t j = other[q];
+            const std::uint32_t k = Near ? s.nearSlot[q] : q;
             const double rs = ri + rad[j];
             const bool t = (xi - x[j]).squaredNorm() < rs * rs;
             // apart: the next touch starts fresh (a multiply, not a branch)
@@ -71,7 +75,7 @@ DEM_ALWAYS_INLINE void pickTouching(const PairSweep& s, BatchCursor& cur, std::s
             const Law* l = static_cast<const Law*>(lawRow[type[j]]);
             if ((l != law) & t) { // one law per batch (one material: never taken)
                 if (b.n > 0) {
-                    cur.k = k; // this pair starts the next batch
+                    cur.k = q; // this pair starts the next batch
                     return;
                 }
                 law = l;
@@ -83,15 +87,15 @@ DEM_ALWAYS_INLINE void pickTouching(const PairSweep& s, BatchCursor& cur, std::s
             lanes.k[b.n] = k;
             b.n += t;
             if (b.n == L) {
-                cur.k = k + 1;
+                cur.k = q + 1;
                 return;
             }
         }
     }
 }
 
-/// Rows [begin, end) of the half list: this thread's share.
-template <class Law>
+/// Rows [begin, end) of the half list (of its near list: Near): this thread's share.
+template <class Law, bool Near>
 DEM_ALWAYS_INLINE void sweepSphereRowsBody(PairSweep& s, std::size_t begin, std::size_t end) {
     constexpr unsigned L = SphereContactBatch::kLanes;
     const ParticleStore& p = s.p;
@@ -108,14 +112,14 @@ DEM_ALWAYS_INLINE void sweepSphereRowsBody(PairSweep& s, std::size_t begin, std:
 
     SphereContactBatch b;
     BatchLanes lanes;
-    BatchCursor cur{begin, begin < end ? s.offset[begin] : 0};
+    BatchCursor cur{begin, begin < end ? (Near ? s.nearOffset : s.offset)[begin] : 0};
     const Law* law = nullptr;
     constexpr std::size_t kNoRow = ~std::size_t{0};
     std::size_t row = kNoRow; // the row whose own loads Fi, Ti are being summed
     Vec3 Fi = Vec3::Zero(), Ti = Vec3::Zero();
 
     for (;;) {
-        pickTouching<Law>(s, cur, end, law, b, lanes);
+        pickTouching<Law, Near>(s, cur, end, law, b, lanes);
         const unsigned n = b.n;
         if (n == 0) break;
 
@@ -212,21 +216,22 @@ DEM_ALWAYS_INLINE void sweepSphereRowsBody(PairSweep& s, std::size_t begin, std:
     }
 }
 
-template <class Law> void sweepSphereRowsGeneric(PairSweep& s, std::size_t begin, std::size_t end) {
-    sweepSphereRowsBody<Law>(s, begin, end);
+template <class Law, bool Near>
+void sweepSphereRowsGeneric(PairSweep& s, std::size_t begin, std::size_t end) {
+    sweepSphereRowsBody<Law, Near>(s, begin, end);
 }
 
 #if defined(__x86_64__) && defined(__GNUC__)
-template <class Law>
+template <class Law, bool Near>
 __attribute__((target("avx2"))) void sweepSphereRowsAvx2(PairSweep& s, std::size_t begin,
                                                          std::size_t end) {
-    sweepSphereRowsBody<Law>(s, begin, end);
+    sweepSphereRowsBody<Law, Near>(s, begin, end);
 }
 
-template <class Law>
+template <class Law, bool Near>
 __attribute__((target("avx512f,avx512vl,avx512dq"))) void
 sweepSphereRowsAvx512(PairSweep& s, std::size_t begin, std::size_t end) {
-    sweepSphereRowsBody<Law>(s, begin, end);
+    sweepSphereRowsBody<Law, Near>(s, begin, end);
 }
 #endif
 
@@ -244,17 +249,21 @@ template <class Law> void sweepSpheresBatched(PairSweep& s) {
         if (s.claims[blk].exchange(s.stamp, std::memory_order_relaxed) == s.stamp) return;
         const RowBlock& b = s.blocks[blk];
         openBlock(s, b);
+        const bool near = s.nearOffset != nullptr;
         switch (isa) {
 #if defined(__x86_64__) && defined(__GNUC__)
         case BatchIsa::avx512:
-            sweepSphereRowsAvx512<Law>(s, b.begin, b.end);
+            (near ? sweepSphereRowsAvx512<Law, true>
+                  : sweepSphereRowsAvx512<Law, false>)(s, b.begin, b.end);
             break;
         case BatchIsa::avx2:
-            sweepSphereRowsAvx2<Law>(s, b.begin, b.end);
+            (near ? sweepSphereRowsAvx2<Law, true> : sweepSphereRowsAvx2<Law, false>)(s, b.begin,
+                                                                                      b.end);
             break;
 #endif
         default:
-            sweepSphereRowsGeneric<Law>(s, b.begin, b.end);
+            (near ? sweepSphereRowsGeneric<Law, true>
+                  : sweepSphereRowsGeneric<Law, false>)(s, b.begin, b.end);
         }
     };
     for (std::size_t blk = share(t); blk < share(t + 1); ++blk)

@@ -87,6 +87,11 @@ void Simulation::pairContacts() {
         sweep.claims = blockClaims_.data();
         sweep.stamp = claimStamp_;
         if (shapes) sweep.rotation = rotation_.data();
+        if (nearThisStep_) {
+            sweep.nearOffset = nlist_.nearOffsets().data();
+            sweep.nearSlot = nlist_.nearSlots().data();
+            sweep.nearNeighbour = nlist_.nearNeighbours().data();
+        }
         kernel_(sweep); // ends in its loop's barrier: every halo complete
 #pragma omp for schedule(static)
         for (std::size_t c = 0; c < nChunks; ++c) {

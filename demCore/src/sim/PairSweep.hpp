@@ -59,6 +59,12 @@ struct PairSweep {
     /// each non-spherical particle's rotation matrix (body to world) this step, computed once
     /// for all its pairs (nullptr: from the quaternions, pair by pair)
     const Mat3* rotation = nullptr;
+    /// NeighbourList's near list (nearOffsets, nearSlots, nearNeighbours), drawn this step, for
+    /// the batched sphere loop: the same touching pairs as the whole list, fewer to test.
+    /// nullptr: the whole list.
+    const std::uint32_t* nearOffset = nullptr;
+    const std::uint32_t* nearSlot = nullptr;
+    const std::uint32_t* nearNeighbour = nullptr;
     /// NeighbourList::rowBlocks, and the halo buffers (NeighbourList::haloSize loads each)
     const RowBlock* blocks = nullptr;
     std::size_t nBlocks = 0;

@@ -192,6 +192,9 @@ void Simulation::computeForces() {
     } else {
         wallList_.refreshMoving(p, walls);
     }
+    // spheres without contact records take the batched loop, which reads the near list
+    nearThisStep_ = nearSkinFraction > 0 && p.shapes.empty() && !pairRecords_;
+    if (nearThisStep_) nlist_.refreshNear(p, nearSkinFraction * skin, nThreads_);
     stats_ = ContactStats{};
     pairContacts();
     wallContacts();

@@ -80,7 +80,11 @@ class Simulation {
     /// liquidViscosity, or the contacts are dry)
     LiquidPool liquid;
     double dt = 0.0;
-    double skin = 0.0;       ///< absolute neighbour skin, m
+    double skin = 0.0; ///< absolute neighbour skin, m
+    /// the near list's skin as a fraction of `skin` (NeighbourList::refreshNear), for the
+    /// batched pair loop of spheres: a smaller one tests fewer pairs and redraws more often;
+    /// the results do not depend on it. 0: the whole list
+    double nearSkinFraction = 0.25;
     bool trackEnergy = true; ///< book dissipation every step (a second pass over contacts)
     /// turn the spheres' orientations with their spin (it does not enter a sphere's dynamics:
     /// output only); off, spheres keep the orientation they started with
@@ -253,6 +257,7 @@ class Simulation {
     double time_ = 0.0;
     std::uint64_t step_ = 0;
     bool forceRebuild_ = true;
+    bool nearThisStep_ = false; ///< the pair loop reads the near list this step
     std::vector<ExpectedParticle> expected_;
     double wallTravel_ = 0.0; ///< how far moving meshes can have moved since the last build
     std::int64_t lastSortStep_ = std::numeric_limits<std::int64_t>::min() / 2;
