@@ -219,43 +219,42 @@ void TriangleMesh::buildGrid() {
     auto cellIndex = [&](int x, int y, int z) {
         return (static_cast<std::size_t>(z) * dims_[1] + y) * dims_[0] + x;
     };
-    // two passes (count, then fill) over the cells each triangle passes near
-    cellStart_.assign(nCells + 1, 0);
-    for (int pass = 0; pass < 2; ++pass) {
-        std::vector<std::uint32_t> cursor;
-        if (pass == 1) {
-            for (std::size_t c = 0; c < nCells; ++c)
-                cellStart_[c + 1] += cellStart_[c];
-            cellTri_.resize(cellStart_.back());
-            cursor.assign(cellStart_.begin(), cellStart_.end() - 1);
-        }
-        for (std::size_t t = 0; t < tri_.size(); ++t) {
-            if (isDegenerate(t)) continue;
-            const Vec3 &va = vertex_[tri_[t][0]], &vb = vertex_[tri_[t][1]],
-                       &vc = vertex_[tri_[t][2]];
-            const Vec3 a = va.cwiseMin(vb).cwiseMin(vc), b = va.cwiseMax(vb).cwiseMax(vc);
-            std::array<int, 3> i0, i1;
-            cellRange(a, b, i0, i1);
-            const bool one = i0 == i1;
-            for (int z = i0[2]; z <= i1[2]; ++z)
-                for (int y = i0[1]; y <= i1[1]; ++y)
-                    for (int x = i0[0]; x <= i1[0]; ++x) {
-                        if (!one) {
-                            // conservative: every point of the cell is within half a diagonal
-                            // of its centre, so a triangle meeting the cell passes this test
-                            const Vec3 mid = lo_ + cell_ * Vec3(x + 0.5, y + 0.5, z + 0.5);
-                            if ((nearestOnTriangle(mid, va, vb, vc).p - mid).squaredNorm() >
-                                halfDiagonal2)
-                                continue;
-                        }
-                        const std::size_t c = cellIndex(x, y, z);
-                        if (pass == 0)
-                            ++cellStart_[c + 1];
-                        else
-                            cellTri_[cursor[c]++] = static_cast<std::int32_t>(t);
+    // each triangle tested once against the cells of its box (the test is the cost: a
+    // nearest point per cell), the hits kept as (cell, triangle), then sorted into the cells by
+    // counting, in triangle order within a cell
+    std::vector<std::pair<std::uint32_t, std::int32_t>> hits;
+    hits.reserve(2 * tri_.size());
+    for (std::size_t t = 0; t < tri_.size(); ++t) {
+        if (isDegenerate(t)) continue;
+        const Vec3 &va = vertex_[tri_[t][0]], &vb = vertex_[tri_[t][1]], &vc = vertex_[tri_[t][2]];
+        const Vec3 a = va.cwiseMin(vb).cwiseMin(vc), b = va.cwiseMax(vb).cwiseMax(vc);
+        std::array<int, 3> i0, i1;
+        cellRange(a, b, i0, i1);
+        const bool one = i0 == i1;
+        for (int z = i0[2]; z <= i1[2]; ++z)
+            for (int y = i0[1]; y <= i1[1]; ++y)
+                for (int x = i0[0]; x <= i1[0]; ++x) {
+                    if (!one) {
+                        // conservative: every point of the cell is within half a diagonal of
+                        // its centre, so a triangle meeting the cell passes this test
+                        const Vec3 mid = lo_ + cell_ * Vec3(x + 0.5, y + 0.5, z + 0.5);
+                        if ((nearestOnTriangle(mid, va, vb, vc).p - mid).squaredNorm() >
+                            halfDiagonal2)
+                            continue;
                     }
-        }
+                    hits.emplace_back(static_cast<std::uint32_t>(cellIndex(x, y, z)),
+                                      static_cast<std::int32_t>(t));
+                }
     }
+    cellStart_.assign(nCells + 1, 0);
+    for (const auto& h : hits)
+        ++cellStart_[h.first + 1];
+    for (std::size_t c = 0; c < nCells; ++c)
+        cellStart_[c + 1] += cellStart_[c];
+    cellTri_.resize(hits.size());
+    std::vector<std::uint32_t> cursor(cellStart_.begin(), cellStart_.end() - 1);
+    for (const auto& h : hits)
+        cellTri_[cursor[h.first]++] = h.second;
 }
 
 std::vector<Triangle> TriangleMesh::soup() const {
