@@ -581,3 +581,41 @@ TEST(MeshWall, SignedDistanceFollowsTheWallsMotion) {
         EXPECT_NEAR(mill.signedDistance(c, 1.0), nearest, 1e-12) << r;
     }
 }
+
+// The triangle budget's estimates (checked before a wall is built) hold what the generators
+// make: never below, at most twice, over mills with and without lifters and end walls, long
+// and short, and conical and wedge hoppers tall and short. Before, a mill's estimate counted
+// the facets around only, and a mill 205 m long built 1.7 million triangles past a budget
+// of 2000 (found by the caseFile fuzzer).
+TEST(GeneratedWalls, TriangleEstimatesHoldWhatTheGeneratorsMake) {
+    for (const double length : {0.05, 1.0, 12.0})
+        for (const int lifters : {0, 8, 40})
+            for (const bool ends : {true, false}) {
+                MillSpec m;
+                m.diameter = 5.0;
+                m.length = length;
+                m.endWalls = ends;
+                m.lifters.count = lifters;
+                m.lifters.height = 0.15;
+                m.lifters.topWidth = 0.1;
+                const double made = static_cast<double>(millTriangles(m).size());
+                const double est = millTriangleEstimate(m);
+                EXPECT_GE(est, made) << length << " m, " << lifters << " lifters, ends " << ends;
+                EXPECT_LE(est, 2.0 * made) << length << " m, " << lifters << " lifters";
+            }
+    for (const auto kind : {HopperSpec::Kind::Conical, HopperSpec::Kind::Wedge})
+        for (const double height : {0.05, 2.0})
+            for (const double bin : {0.0, 0.5}) {
+                HopperSpec h;
+                h.kind = kind;
+                h.outletSize = 0.1;
+                h.length = 3.0;
+                h.halfAngle = 30.0;
+                h.height = height;
+                h.binHeight = bin;
+                const double made = static_cast<double>(hopperTriangles(h).size());
+                const double est = hopperTriangleEstimate(h);
+                EXPECT_GE(est, made) << "height " << height << ", bin " << bin;
+                EXPECT_LE(est, 2.0 * made) << "height " << height << ", bin " << bin;
+            }
+}

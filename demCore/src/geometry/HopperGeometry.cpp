@@ -2,6 +2,7 @@
 
 #include "core/Error.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace dem {
@@ -100,6 +101,24 @@ std::vector<Triangle> hopperTriangles(const HopperSpec& h) {
         }
     }
     return out;
+}
+
+double hopperTriangleEstimate(const HopperSpec& h) {
+    if (!(h.outletSize > 0) || !(h.height > 0) || !(h.halfAngle > 0 && h.halfAngle < 89))
+        return 0.0; // hopperTriangles refuses it
+    const double r0 = 0.5 * h.outletSize, r1 = hopperTopHalfSize(h);
+    auto slices = [](double length, double step) {
+        return length > 0 ? std::max(1.0, std::round(length / step)) : 0.0;
+    };
+    if (h.kind == HopperSpec::Kind::Conical) {
+        const double n = std::max(12, h.segments);
+        const double facet = 2.0 * kPi * r1 / n;
+        return 2.0 * n * (slices(h.height, facet) + slices(h.binHeight, facet));
+    }
+    const double step = 0.25 * r1 + r0;
+    const double ny = slices(h.length, step),
+                 up = slices(h.height, step) + slices(h.binHeight, step);
+    return 4.0 * ny * up + 4.0 * up; // the two inclined walls and the two ends, two a panel
 }
 
 } // namespace dem

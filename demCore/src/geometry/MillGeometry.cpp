@@ -130,4 +130,14 @@ std::vector<Triangle> millTriangles(const MillSpec& m) {
     return out;
 }
 
+double millTriangleEstimate(const MillSpec& m) {
+    // in doubles: the inputs may ask for more than any integer holds
+    const double lifters = std::max(0, m.lifters.count);
+    const double n = std::max(3.0, static_cast<double>(m.segments) + 4.0 * lifters);
+    const double facet = kPi * m.diameter / n;
+    const double slices = std::max(1.0, std::round(m.length / facet));
+    const double rings = std::max(1.0, std::round(0.5 * m.diameter / facet));
+    return 2.0 * n * slices + (m.endWalls ? 2.0 * n * (2.0 * rings - 1.0) : 0.0);
+}
+
 } // namespace dem

@@ -34,6 +34,12 @@ std::vector<Eigen::Vector2d> millProfile(const MillSpec& m);
 /// Triangles of the shell (the profile swept along the length) and of the end walls.
 std::vector<Triangle> millTriangles(const MillSpec& m);
 
+/// About how many triangles millTriangles(m) makes (an upper estimate, from the parameters
+/// alone, allocating nothing): the profile's facets (segments, four more a lifter) times the
+/// shell's slices along the length (as long as a facet is wide), and the end walls' rings.
+/// For the triangle budget, checked before the wall is built.
+double millTriangleEstimate(const MillSpec& m);
+
 /// Base width of a lifter on the shell (from its top width, height and face angle).
 double lifterBaseWidth(const MillSpec& m);
 

@@ -27,6 +27,10 @@ void readHopperWall(const WallInput& in) {
     h.segments = static_cast<int>(std::clamp(w.getInt("segments", 64), 0L, 1L << 30));
     if (h.segments < 12) w.fail("segments", "at least 12 facets around the hopper");
     TriangleBudget::check(w, "segments", 8.0 * h.segments, "its facets would make about");
+    // the walls are sliced up (and a wedge along) its height too: a tall or long one counts
+    TriangleBudget::check(w, h.kind == HopperSpec::Kind::Wedge ? "length" : "height",
+                          hopperTriangleEstimate(h),
+                          "its walls (facets as tall as they are wide) would make about");
     const Motion m = in.motion(h.outlet, Vec3::UnitZ());
     in.addMesh(hopperTriangles(h), m, true);
 }

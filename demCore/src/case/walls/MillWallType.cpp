@@ -42,6 +42,10 @@ MillSpec readMill(const Dict& w) {
 
 void readMillWall(const WallInput& in) {
     const MillSpec spec = readMill(in.dict);
+    // the shell is sliced along its length too: a long mill of fine facets is what counts
+    TriangleBudget::check(in.dict, "length", millTriangleEstimate(spec),
+                          "its shell and end walls (facets about pi x diameter / segments "
+                          "wide, in slices as long) would make about");
     const Motion m = in.motion(spec.centre, spec.axis, 0.5 * spec.diameter);
     in.addMesh(millTriangles(spec), m);
 }
