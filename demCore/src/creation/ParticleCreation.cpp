@@ -45,9 +45,15 @@ class PlacementGrid {
 
   private:
     Eigen::Vector3i cell(const Vec3& x) const {
-        return Eigen::Vector3i(static_cast<int>(std::floor(x.x() / h_)),
-                               static_cast<int>(std::floor(x.y() / h_)),
-                               static_cast<int>(std::floor(x.z() / h_)));
+        // clamped before conversion: a region 1e15 m wide would overflow an int (found by the
+        // fuzzer). Clamping keeps neighbours in the same or adjacent cells, so the search
+        // stays complete; only far beyond it do points share cells
+        auto index = [&](double c) {
+            constexpr double kMax = 1 << 30;
+            const double f = std::floor(c / h_);
+            return static_cast<int>(f > kMax ? kMax : f < -kMax ? -kMax : f == f ? f : 0.0);
+        };
+        return Eigen::Vector3i(index(x.x()), index(x.y()), index(x.z()));
     }
     static long long key(const Eigen::Vector3i& c) {
         return (static_cast<long long>(c.x()) * 73856093LL) ^
