@@ -9,7 +9,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <sstream>
 
@@ -93,4 +95,29 @@ TEST(OutputVolume, TheBannerSaysWhatTheSnapshotsWillTake) {
     ASSERT_GT(written, 0);
     EXPECT_NEAR(restartMb, written, 0.3 * written) << log.substr(at, 160);
     EXPECT_NEAR(totalMb, 3 * each + 2 * restartMb, 1e-3 * totalMb) << log.substr(at, 160);
+}
+
+TEST(OutputVolume, TheBannerCountsTheWallRecords) {
+    // the ball-mill tutorial cut to 0.1 s, its liner's stresses every 0.025 s: the banner's
+    // "wall records" (each record's points, triangles and fields, times the records to come)
+    // within 10 % of what the run wrote (HDF5's own headers are the difference)
+    const auto dir = demtest::runTutorialCopy("dry/ballMill", "endTime: 4.0", "endTime: 0.1");
+    std::string yaml = demtest::readText(dir / "dem.yaml");
+    const std::string from = "liner: {type: wallStresses, interval: 1.0}";
+    ASSERT_NE(yaml.find(from), std::string::npos);
+    yaml.replace(yaml.find(from), from.size(), "liner: {type: wallStresses, interval: 0.025}");
+    std::ofstream(dir / "dem.yaml") << yaml;
+    std::filesystem::remove_all(dir / "postProcessing");
+    ASSERT_TRUE(demtest::runDemRun(dir, 0, "log2"));
+    const std::string log = demtest::readText(dir / "log2");
+    const auto at = log.find(", wall records ");
+    ASSERT_NE(at, std::string::npos) << log.substr(0, 2000);
+    const double said = std::stod(log.substr(at + 15)) * 1e6;
+    double written = 0;
+    for (const auto& e :
+         std::filesystem::recursive_directory_iterator(dir / "postProcessing/liner"))
+        if (e.path().extension() == ".h5") written += static_cast<double>(e.file_size());
+    ASSERT_GT(written, 0);
+    EXPECT_NEAR(said, written, 0.1 * written) << log.substr(at, 120);
+    std::printf("wall records: said %.4g MB, written %.4g MB\n", said / 1e6, written / 1e6);
 }

@@ -151,7 +151,14 @@ void CaseRun::sayOutputVolume() const {
         const auto size = fs::file_size(*newest, ec);
         if (!ec) restart = static_cast<double>(size);
     }
-    const double total = each * std::max(0.0, more) + 2.0 * restart;
+    // the wall and field records of functions (wear, wall stresses): each record file's size
+    // times the records still to come
+    double records = 0.0;
+    for (const auto& f : rc.functions)
+        if (f->bytesPerRecord() > 0 && f->interval() > 0)
+            records +=
+                f->bytesPerRecord() * std::floor((rc.endTime - sim.time()) / f->interval() + 1e-9);
+    const double total = each * std::max(0.0, more) + 2.0 * restart + records;
     const fs::space_info disk = fs::space(c.dir, ec);
     const double free = ec ? -1.0 : static_cast<double>(disk.available);
     auto mb = [](double b) {
@@ -161,12 +168,13 @@ void CaseRun::sayOutputVolume() const {
     };
     if (!opt.quiet) {
         log << "Snapshots   " << static_cast<long long>(more) << " more of " << mb(each)
+            << (records > 0 ? ", wall records " + mb(records) : std::string())
             << ", and two restarts of about " << mb(restart) << ": about " << mb(total);
         if (free >= 0) log << " (" << mb(free) << " free on the case's disk)";
         log << "\n";
     }
     if (free >= 0 && total > free)
-        std::cerr << "Warning: the snapshots and restarts to come (about " << mb(total)
+        std::cerr << "Warning: the snapshots, records and restarts to come (about " << mb(total)
                   << ") are more than the " << mb(free) << " free on the disk of " << c.dir.string()
                   << ": raise output.particles.interval, or store less "
                   << "(output.particles precision: single, compression, fields), or the run "

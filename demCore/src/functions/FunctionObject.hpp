@@ -32,6 +32,12 @@ class FunctionObject {
     /// written (a .dat stream's flush failed: a full disk) throws WriteError naming the function,
     /// its directory and the system's reason.
     void maybeExecute(const Simulation& sim, bool force = false);
+    /// The bytes of each record file it writes (a wall's or a grid's fields as HDF5), known
+    /// once started; 0 for a function whose records are rows of a .dat file. For the banner's
+    /// estimate of the outputs to come.
+    virtual double bytesPerRecord() const { return 0.0; }
+    /// Simulated seconds between records (0: every step).
+    double interval() const { return interval_; }
     /// A restarted run: the records go on every interval from the restart time t, as they
     /// would have in a run never stopped (no record at t itself: the stopped run wrote it).
     void resumeAt(double t) { lastTime_ = t; }

@@ -25,6 +25,7 @@ void WallStressesFunction::start(const Simulation& sim, const fs::path& caseDir)
     const std::vector<std::size_t> chosen = meshWallsNamed(sim, names_, "wallStresses");
     dir_ = outputDir(caseDir, sim.time());
     walls_.clear();
+    recordBytes_ = 0.0;
     slot_.assign(sim.walls.size(), -1);
     for (const std::size_t w : chosen) {
         const auto& mesh = static_cast<const MeshWall&>(*sim.walls[w]).mesh();
@@ -36,6 +37,9 @@ void WallStressesFunction::start(const Simulation& sim, const fs::path& caseDir)
              {&t.fn, &t.ft, &t.eImpact, &t.eShear, &t.contacts, &t.eImpactAll, &t.eShearAll})
             v->assign(nt, 0.0);
         t.f.assign(3 * nt, 0.0);
+        // points (3 doubles), triangles (3 int64), 12 fields of a double a triangle
+        recordBytes_ +=
+            24.0 * static_cast<double>(mesh.nVertices()) + 120.0 * static_cast<double>(nt);
         slot_[w] = static_cast<int>(walls_.size());
         walls_.push_back(std::move(t));
         // a fresh start: the records of an earlier run in this directory are gone from the index

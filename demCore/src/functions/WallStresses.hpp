@@ -31,6 +31,7 @@ class WallStressesFunction final : public FunctionObject, public ContactObserver
   public:
     WallStressesFunction(const std::string& name, const Dict& d);
     void start(const Simulation& sim, const std::filesystem::path& caseDir) override;
+    double bytesPerRecord() const override { return recordBytes_; }
     ContactObserver* contactObserver() override { return this; }
     bool wantsPairContacts() const override { return false; }
     /// books each wall contact of the step on its triangle
@@ -66,6 +67,7 @@ class WallStressesFunction final : public FunctionObject, public ContactObserver
     std::vector<int> slot_; ///< wall index -> index in walls_, or -1
     std::filesystem::path dir_;
     double timeAtRecord_ = 0.0;
+    double recordBytes_ = 0.0; ///< of each record file: every wall's points, triangles, fields
 };
 
 } // namespace dem

@@ -65,6 +65,7 @@ WearFunction::WearFunction(const std::string& name, const Dict& d) : FunctionObj
 
 void WearFunction::start(const Simulation& sim, const fs::path& caseDir) {
     books_.clear();
+    recordBytes_ = 0.0;
     booksIndex_.assign(sim.walls.size(), -1);
     const std::vector<std::size_t> chosen = meshWallsNamed(sim, wallNames_, "wear");
     std::vector<std::string> columns = {"time"};
@@ -75,6 +76,9 @@ void WearFunction::start(const Simulation& sim, const fs::path& caseDir) {
         const TriangleMesh& m = b.mesh->mesh();
         for (auto* v : {&b.abrasion, &b.impact, &b.pendingVolume, &b.side, &b.moved})
             v->assign(m.nTriangles(), 0.0);
+        // points (3 doubles), triangles (3 int64), 5 fields of a double a triangle
+        recordBytes_ +=
+            24.0 * static_cast<double>(m.nVertices()) + 64.0 * static_cast<double>(m.nTriangles());
         for (std::size_t v = 0; v < m.nVertices(); ++v)
             b.original.push_back(m.vertex(v));
         b.vertices = b.original;

@@ -37,6 +37,7 @@ class WearFunction final : public FunctionObject, public ContactObserver {
   public:
     WearFunction(const std::string& name, const Dict& d);
     void start(const Simulation& sim, const std::filesystem::path& caseDir) override;
+    double bytesPerRecord() const override { return recordBytes_; }
     ContactObserver* contactObserver() override { return this; }
     bool wantsPairContacts() const override { return false; }
     bool wantsCollisions() const override { return impact_ != Impact::none; }
@@ -90,6 +91,7 @@ class WearFunction final : public FunctionObject, public ContactObserver {
         double time;
     };
     std::vector<std::vector<Record>> records_; ///< per books_ entry
+    double recordBytes_ = 0.0; ///< of each record file: every wall's points, triangles, fields
 };
 
 } // namespace dem

@@ -83,8 +83,9 @@ class Simulation {
     double skin = 0.0; ///< absolute neighbour skin, m
     /// the near list's skin as a fraction of `skin` (NeighbourList::refreshNear), for the
     /// batched pair loop of spheres: a smaller one tests fewer pairs and redraws more often;
-    /// the results do not depend on it. 0: the whole list
-    double nearSkinFraction = 0.25;
+    /// the results do not depend on it. 0 (the default): the whole list. On the drum benchmark
+    /// it did not pay: 93.0 s at 0.25 against 91.5 s off (docs/PERFORMANCE.md)
+    double nearSkinFraction = 0.0;
     bool trackEnergy = true; ///< book dissipation every step (a second pass over contacts)
     /// turn the spheres' orientations with their spin (it does not enter a sphere's dynamics:
     /// output only); off, spheres keep the orientation they started with
