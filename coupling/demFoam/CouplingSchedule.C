@@ -56,7 +56,8 @@ void CouplingSchedule::endOfStep(Time& runTime) {
         std::exit(128 + signal);
     }
     // The DEM restarts from every fluid write, written after the fluid's fields: a time with
-    // a DEM restart is complete, one without was stopped while writing (setAsideUnfinishedTimes moves it aside)
+    // a DEM restart is complete, one without was stopped while writing
+    // (setAsideUnfinishedTimes moves it aside)
     runTime.write();
     if (runTime.writeTime()) {
         killBeforeRestartIfAsked(runTime);

@@ -197,14 +197,15 @@ void CaseRun::writeSnapshot() {
 
 std::string CaseRun::whatIsIntact() const {
     std::string s = "\n  The run stops here at t = " + timeName(sim.time()) + " s. Intact: ";
-    if (const auto newest = newestRestart(c.dir / "restart"))
+    const auto newest = newestRestart(c.dir / "restart");
+    if (newest)
         s += "the restart restart/" + newest->filename().string();
     else
         s += "no restart yet";
     if (!snaps.snapshots().empty())
         s += ", the snapshots up to t = " + timeName(snaps.snapshots().back().time) +
              " s (particles/particles.xdmf lists them)";
-    return s + (newestRestart(c.dir / "restart")
+    return s + (newest
                     ? ". Free space (or raise the file-size limit) and continue with -restart."
                     : ". Free space (or raise the file-size limit) and run it again (there is no "
                       "restart to continue from).");

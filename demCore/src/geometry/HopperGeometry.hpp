@@ -28,8 +28,9 @@ double hopperTopHalfSize(const HopperSpec& h);
 std::vector<Triangle> hopperTriangles(const HopperSpec& h);
 
 /// About how many triangles hopperTriangles(h) makes (from the parameters alone, allocating
-/// nothing; +inf where they are not a hopper's): the facets around times the slices up a cone,
-/// or a wedge's panels along and up its walls. For the triangle budget.
+/// nothing; 0 where they are not a hopper's, which hopperTriangles refuses): the facets around
+/// times the slices up a cone, or a wedge's panels along and up its walls. For the triangle
+/// budget.
 double hopperTriangleEstimate(const HopperSpec& h);
 
 } // namespace dem
